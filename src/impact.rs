@@ -1,0 +1,296 @@
+//! The impact phase: eqs. 1–3 of Sheets & Hubbard (2007) with the feet-stop
+//! conditions, in the sign-consistent form of `MODEL.md` ("The printed
+//! equations have sign slips").
+//!
+//! Frame (MODEL.md, "Frame and signs"): x forward, y up; `theta` from the
+//! vertical to the ankle→CM line, positive leaning backward; the CM sits at
+//! `(-r sin θ, r cos θ)` from the ankle; `omega = dθ/dt`, positive rotating
+//! backward.
+//!
+//! Over the impact of duration `Δt` the angular velocity is assumed to change
+//! linearly from `ω0` to `ωi`, so
+//!
+//! ```text
+//! θi   = θ0 + (ω0 + ωi) Δt / 2          (paper, after eq. 3)
+//! θavg = θ0 + (ω0 + ωi) Δt / 4          (paper, after eq. 3)
+//! Jy   = m (vyi − vy0) + m g Δt          (eq. 1)
+//! Jx   = m (vxi − vx0)                   (eq. 2)
+//! Icm (ωi − ω0) = r (Jx cos θavg + Jy sin θavg)     (eq. 3, MODEL.md sign)
+//! vxi  = −ωi r cos θi,  vyi = −ωi r sin θi           (feet stop, MODEL.md sign)
+//! ```
+//!
+//! Substituting eqs. 1–2 and the feet-stop conditions into eq. 3 leaves one
+//! scalar equation `f(ωi) = 0` (see [`residual`]). It has spurious roots where
+//! `θi` wraps round (|ωi| of order 10² rad/s); the physical root is the one
+//! next to the rigid-body estimate, found by a safeguarded Newton iteration
+//! inside a bracket grown from that estimate ([`solve`]).
+
+use serde::Serialize;
+
+/// Everything the impact phase needs to know about one touchdown.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ImpactInput {
+    pub mass_kg: f64,
+    pub icm_kg_m2: f64,
+    /// Ankle to CM distance (m).
+    pub r_m: f64,
+    pub gravity_m_s2: f64,
+    pub impact_duration_s: f64,
+    pub vx0_m_s: f64,
+    pub vy0_m_s: f64,
+    pub theta0_rad: f64,
+    pub omega0_rad_s: f64,
+}
+
+/// The state just after impact and the impulses that stopped the feet.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Impact {
+    pub omega_i_rad_s: f64,
+    pub theta_i_rad: f64,
+    pub theta_avg_rad: f64,
+    pub vx_i_m_s: f64,
+    pub vy_i_m_s: f64,
+    pub impulse_x_n_s: f64,
+    pub impulse_y_n_s: f64,
+    /// Newton iterations used (for the benches' cost accounting).
+    pub iterations: u32,
+}
+
+/// Everything eqs. 1–3 and the feet-stop conditions give for a trial `ωi`.
+#[derive(Debug, Clone, Copy)]
+struct Trial {
+    theta_i: f64,
+    theta_avg: f64,
+    vx_i: f64,
+    vy_i: f64,
+    jx: f64,
+    jy: f64,
+    /// `f(ωi)`, the eq. 3 residual (N m s).
+    residual: f64,
+    /// `df/dωi` (kg m²).
+    slope: f64,
+}
+
+fn trial(input: &ImpactInput, omega_i: f64) -> Trial {
+    let ImpactInput {
+        mass_kg: m,
+        icm_kg_m2: icm,
+        r_m: r,
+        gravity_m_s2: g,
+        impact_duration_s: dt,
+        vx0_m_s: vx0,
+        vy0_m_s: vy0,
+        theta0_rad: th0,
+        omega0_rad_s: w0,
+    } = *input;
+    let theta_i = th0 + (w0 + omega_i) * dt / 2.0;
+    let theta_avg = th0 + (w0 + omega_i) * dt / 4.0;
+    let (si, ci) = theta_i.sin_cos();
+    let (sa, ca) = theta_avg.sin_cos();
+    // Feet stop (MODEL.md).
+    let vx_i = -omega_i * r * ci;
+    let vy_i = -omega_i * r * si;
+    // Eqs. 1–2.
+    let jx = m * (vx_i - vx0);
+    let jy = m * (vy_i - vy0) + m * g * dt;
+    // Eq. 3 as a residual.
+    let residual = icm * (omega_i - w0) - r * (jx * ca + jy * sa);
+    // Derivatives with respect to ωi.
+    let dvx = -r * ci + omega_i * r * si * dt / 2.0;
+    let dvy = -r * si - omega_i * r * ci * dt / 2.0;
+    let djx = m * dvx;
+    let djy = m * dvy;
+    let slope = icm - r * (djx * ca - jx * sa * dt / 4.0 + djy * sa + jy * ca * dt / 4.0);
+    Trial {
+        theta_i,
+        theta_avg,
+        vx_i,
+        vy_i,
+        jx,
+        jy,
+        residual,
+        slope,
+    }
+}
+
+/// The eq. 3 residual `f(ωi) = Icm (ωi − ω0) − r (Jx cos θavg + Jy sin θavg)`
+/// after eqs. 1–2 and the feet-stop conditions are substituted (N m s).
+pub fn residual(input: &ImpactInput, omega_i_rad_s: f64) -> f64 {
+    trial(input, omega_i_rad_s).residual
+}
+
+/// The rigid-body estimate of `ωi`: eq. 3 with the angles frozen where the
+/// impact would leave them if `ωi` were 0 (`θavg ≈ θ0 + ω0 Δt/4`,
+/// `θi ≈ θ0 + ω0 Δt/2`), which makes it linear in `ωi`:
+/// `ωi ≈ (Icm ω0 − m r vx0 cos θavg + m r (g Δt − vy0) sin θavg) / (Icm + m r² cos(θi − θavg))`.
+fn estimate(input: &ImpactInput) -> f64 {
+    let ImpactInput {
+        mass_kg: m,
+        icm_kg_m2: icm,
+        r_m: r,
+        gravity_m_s2: g,
+        impact_duration_s: dt,
+        vx0_m_s: vx0,
+        vy0_m_s: vy0,
+        theta0_rad: th0,
+        omega0_rad_s: w0,
+    } = *input;
+    let (sa, ca) = (th0 + w0 * dt / 4.0).sin_cos();
+    (icm * w0 - m * r * vx0 * ca + m * r * (g * dt - vy0) * sa)
+        / (icm + m * r * r * (w0 * dt / 4.0).cos())
+}
+
+/// Widest step away from the estimate when growing the bracket (rad/s). The
+/// spurious roots lie where `(ω0 + ωi) Δt / 4` has turned through about π/2,
+/// i.e. tens of rad/s away for Δt = 0.04 s; the physical root lies within a
+/// few rad/s of the estimate.
+const MAX_BRACKET_HALF_WIDTH: f64 = 20.0;
+
+/// Solve eqs. 1–3 and the feet-stop conditions for the physical root.
+///
+/// Returns `None` only if no sign change of the residual is found within
+/// ±20 rad/s of the rigid-body estimate, which does not happen for the inputs
+/// a validated problem allows (tested with proptest).
+pub fn solve(input: &ImpactInput) -> Option<Impact> {
+    solve_from(input, estimate(input))
+}
+
+/// [`solve`] starting the iteration from `guess` (for instance the root at a
+/// neighbouring `θ0`); the bracket is still grown around it, so a poor guess
+/// costs iterations, not correctness.
+pub fn solve_from(input: &ImpactInput, guess: f64) -> Option<Impact> {
+    let (omega_i, iterations) = root(input, guess)?;
+    Some(finish(trial(input, omega_i), omega_i, iterations))
+}
+
+/// Only `(ωi, θi)`, skipping the impulses: the window search's hot path.
+pub fn post_impact_state(input: &ImpactInput, guess: Option<f64>) -> Option<(f64, f64)> {
+    let (w, _) = root(input, guess.unwrap_or_else(|| estimate(input)))?;
+    let theta_i = input.theta0_rad + (input.omega0_rad_s + w) * input.impact_duration_s / 2.0;
+    Some((w, theta_i))
+}
+
+/// Newton step size (rad/s) below which `ωi` is taken as converged: after a
+/// quadratically converging step this small the error is far below it.
+const NEWTON_TOL: f64 = 1e-12;
+
+/// The physical root `ωi` and the residual evaluations spent.
+fn root(input: &ImpactInput, guess: f64) -> Option<(f64, u32)> {
+    let mut w = guess;
+    let mut iterations = 0u32;
+    // Plain Newton first: the residual is smooth with slope ≈ Icm + m r² > 0
+    // near the physical root, so this nearly always converges in 2–4 steps.
+    while iterations < 8 {
+        let t = trial(input, w);
+        iterations += 1;
+        if t.residual == 0.0 {
+            return Some((w, iterations));
+        }
+        if t.slope <= 0.0 {
+            break;
+        }
+        let step = t.residual / t.slope;
+        w -= step;
+        if step.abs() <= NEWTON_TOL * (1.0 + w.abs()) {
+            return Some((w, iterations));
+        }
+        if (w - guess).abs() > MAX_BRACKET_HALF_WIDTH {
+            break;
+        }
+    }
+    bracketed(input, guess, iterations)
+}
+
+/// Safeguarded Newton inside a bracket grown from `guess`: the fallback when
+/// plain Newton wanders.
+fn bracketed(input: &ImpactInput, guess: f64, mut iterations: u32) -> Option<(f64, u32)> {
+    let f = |w: f64| trial(input, w).residual;
+    let mut half = 0.5;
+    let (mut lo, mut hi);
+    loop {
+        lo = guess - half;
+        hi = guess + half;
+        iterations += 2;
+        if f(lo) <= 0.0 && f(hi) >= 0.0 {
+            break;
+        }
+        half *= 2.0;
+        if half > MAX_BRACKET_HALF_WIDTH {
+            return None;
+        }
+    }
+    let mut w = 0.5 * (lo + hi);
+    for _ in 0..200 {
+        let t = trial(input, w);
+        iterations += 1;
+        if t.residual == 0.0 {
+            return Some((w, iterations));
+        }
+        if t.residual > 0.0 {
+            hi = w;
+        } else {
+            lo = w;
+        }
+        let newton = if t.slope > 0.0 {
+            w - t.residual / t.slope
+        } else {
+            f64::NAN
+        };
+        let next = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if (next - w).abs() <= NEWTON_TOL * (1.0 + w.abs())
+            || hi - lo <= NEWTON_TOL * (1.0 + w.abs())
+        {
+            return Some((next, iterations));
+        }
+        w = next;
+    }
+    None
+}
+
+fn finish(t: Trial, omega_i: f64, iterations: u32) -> Impact {
+    Impact {
+        omega_i_rad_s: omega_i,
+        theta_i_rad: t.theta_i,
+        theta_avg_rad: t.theta_avg,
+        vx_i_m_s: t.vx_i,
+        vy_i_m_s: t.vy_i,
+        impulse_x_n_s: t.jx,
+        impulse_y_n_s: t.jy,
+        iterations,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn paper_double(theta0: f64) -> ImpactInput {
+        // Tables 1–2 (MODEL.md "Data"), Icm at Imax with r from the Fig. 3 curve.
+        ImpactInput {
+            mass_kg: 72.5227,
+            icm_kg_m2: 13.05,
+            r_m: 0.88,
+            gravity_m_s2: 9.81,
+            impact_duration_s: 0.04,
+            vx0_m_s: 2.44,
+            vy0_m_s: -6.51,
+            theta0_rad: theta0,
+            omega0_rad_s: 123.67 / 13.05,
+        }
+    }
+
+    #[test]
+    fn analytic_slope_matches_finite_difference() {
+        let input = paper_double(-0.1);
+        for w in [-3.0, -0.5, 0.0, 0.7, 4.0] {
+            let h = 1e-6;
+            let fd = (residual(&input, w + h) - residual(&input, w - h)) / (2.0 * h);
+            // Central difference error is O(h²·f''') ≈ 1e-9 here; 1e-6 relative is ample.
+            approx::assert_relative_eq!(trial(&input, w).slope, fd, max_relative = 1e-6);
+        }
+    }
+}

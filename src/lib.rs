@@ -1,0 +1,21 @@
+//! `landing`: balanced gymnastics landings after Sheets & Hubbard (2007),
+//! "A dynamic approximation of balanced gymnastics landings", Sports
+//! Engineering 10, 209–220.
+//!
+//! Data flows one way: [`problem`] (validated input) → [`impact`] (eqs. 1–3)
+//! and [`balance`] (eqs. 4–5), joined in [`model`] → [`window`] (Fig. 4
+//! landing windows) → [`reproduce`] (Figs. 4–9 and the report). The sign
+//! conventions and corrected equations are those of the project's MODEL.md.
+
+pub mod balance;
+pub mod impact;
+pub mod model;
+pub mod output;
+pub mod plot;
+pub mod problem;
+pub mod reproduce;
+pub mod roots;
+pub mod window;
+
+pub use balance::BalanceRule;
+pub use problem::{Problem, ProblemError};

@@ -1,0 +1,17 @@
+//! `landing`: see `landing --help` and README.md.
+
+mod cli;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+fn main() -> ExitCode {
+    match cli::run(cli::Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => {
+            eprintln!("landing: error: {:#}", failure.error());
+            ExitCode::from(failure.code())
+        }
+    }
+}

@@ -1,0 +1,129 @@
+//! Bracketed 1-D root finding (Brent's `zero`) and maximisation (argmin's
+//! `BrentOpt`).
+
+use argmin::core::{CostFunction, Error, Executor, State};
+use argmin::solver::brent::BrentOpt;
+
+/// Adapts a closure to argmin's `CostFunction`.
+struct Scalar<F: Fn(f64) -> f64>(F);
+
+impl<F: Fn(f64) -> f64> CostFunction for Scalar<F> {
+    type Param = f64;
+    type Output = f64;
+
+    fn cost(&self, x: &f64) -> Result<f64, Error> {
+        Ok((self.0)(*x))
+    }
+}
+
+/// A root of `f` in `[lo, hi]`, to within `tol` in `x`, given that `f(lo)`
+/// and `f(hi)` do not have the same sign; `None` if they do.
+///
+/// Brent's method (R. P. Brent, *Algorithms for Minimization without
+/// Derivatives*, 1973, ch. 4, procedure `zero`): inverse quadratic
+/// interpolation and secant steps, safeguarded by bisection. Written out here
+/// rather than driven through argmin's `BrentRoot` (the same algorithm)
+/// because it sits on the window search's hot path, where argmin's executor
+/// set-up cost more than the function evaluations.
+pub fn brent(f: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> Option<f64> {
+    let (mut a, mut b) = (lo, hi);
+    let (mut fa, mut fb) = (f(a), f(b));
+    if fa == 0.0 {
+        return Some(a);
+    }
+    if fb == 0.0 {
+        return Some(b);
+    }
+    if fa.signum() == fb.signum() || !fa.is_finite() || !fb.is_finite() {
+        return None;
+    }
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    for _ in 0..200 {
+        if fb.signum() == fc.signum() {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
+        let m = 0.5 * (c - b);
+        if m.abs() <= tol1 || fb == 0.0 {
+            return Some(b);
+        }
+        if e.abs() >= tol1 && fa.abs() > fb.abs() {
+            // Interpolate: secant if only two distinct points, else inverse
+            // quadratic.
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                let qq = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if 2.0 * p < (3.0 * m * q - (tol1 * q).abs()).min((e * q).abs()) {
+                e = d;
+                d = p / q;
+            } else {
+                d = m;
+                e = m;
+            }
+        } else {
+            d = m;
+            e = m;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol1 { d } else { tol1.copysign(m) };
+        fb = f(b);
+    }
+    Some(b)
+}
+
+/// The maximiser of `f` on `[lo, hi]` (Brent's parabolic/golden-section
+/// search; a local maximum where `f` is not unimodal there) and its value.
+pub fn maximise(f: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> Option<(f64, f64)> {
+    let solver = BrentOpt::new(lo, hi).set_tolerance(tol, 1e-14);
+    let res = Executor::new(Scalar(|x| -f(x)), solver)
+        .configure(|s| s.max_iters(200))
+        .run()
+        .ok()?;
+    let x = res.state().get_best_param().copied()?;
+    Some((x, f(x)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_a_known_root_and_maximum() {
+        // cos has its root at π/2 and sin its maximum there; 1e-12 is the
+        // tolerance asked for.
+        let x = brent(f64::cos, 1.0, 2.0, 1e-13).expect("bracketed");
+        approx::assert_abs_diff_eq!(x, std::f64::consts::FRAC_PI_2, epsilon = 1e-12);
+        let (xm, fm) = maximise(f64::sin, 1.0, 2.0, 1e-10).expect("converges");
+        // A maximum is flat: x is only good to about sqrt(eps) relative.
+        approx::assert_abs_diff_eq!(xm, std::f64::consts::FRAC_PI_2, epsilon = 1e-7);
+        approx::assert_abs_diff_eq!(fm, 1.0, epsilon = 1e-14);
+        assert!(brent(f64::cos, 2.0, 3.0, 1e-12).is_none());
+    }
+}
