@@ -1,5 +1,6 @@
 //! The 1000-ω0 landing band of `paper-double` (README.md, "Speed").
 use criterion::{criterion_group, criterion_main, Criterion};
+use landing::model::Touchdown;
 use landing::window::{band, WindowSettings};
 use landing::{BalanceRule, Problem};
 use std::hint::black_box;
@@ -7,6 +8,16 @@ use std::hint::black_box;
 fn bench(c: &mut Criterion) {
     let problem = Problem::builtin("paper-double").expect("built in");
     let settings = WindowSettings::default();
+    // What bounds the cost: margin evaluations per window (README.md, "Speed").
+    for rule in [BalanceRule::Capture, BalanceRule::Paper] {
+        let windows = band(&problem, rule, 1000, &settings);
+        let evals: u32 = windows.iter().map(|w| w.evaluations).sum();
+        eprintln!(
+            "paper-double, {} rule: {:.1} margin evaluations per window",
+            rule.as_str(),
+            f64::from(evals) / windows.len() as f64
+        );
+    }
     let mut group = c.benchmark_group("band");
     group.sample_size(20);
     for rule in [BalanceRule::Capture, BalanceRule::Paper] {
@@ -15,6 +26,13 @@ fn bench(c: &mut Criterion) {
         });
     }
     group.finish();
+
+    // Cost per evaluation: one impact solve (cold, from the rigid-body
+    // estimate) and the closed-form margin.
+    let td = Touchdown::from_omega0(&problem, BalanceRule::Capture, 14.0);
+    c.bench_function("margin/paper-double/cold", |b| {
+        b.iter(|| td.margin(black_box(-0.2), None))
+    });
 }
 
 criterion_group!(benches, bench);

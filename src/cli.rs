@@ -84,7 +84,7 @@ struct WindowArgs {
     #[arg(default_value = "paper-double")]
     problem: String,
     /// Number of ω0 values evenly spaced over [H/Imax, H/Imin], ends included.
-    #[arg(long, default_value_t = 101)]
+    #[arg(long, default_value_t = 101, allow_hyphen_values = true)]
     omega_steps: usize,
     /// One ω0 (rad/s) instead of the range; in [H/Imax, H/Imin].
     #[arg(long, allow_hyphen_values = true)]

@@ -159,13 +159,20 @@ pub fn solve(input: &ImpactInput) -> Option<Impact> {
 /// neighbouring `θ0`); the bracket is still grown around it, so a poor guess
 /// costs iterations, not correctness.
 pub fn solve_from(input: &ImpactInput, guess: f64) -> Option<Impact> {
-    let (omega_i, iterations) = root(input, guess)?;
+    let (omega_i, iterations) = root_from(input, Some(guess))?;
     Some(finish(trial(input, omega_i), omega_i, iterations))
+}
+
+/// From `guess` if given and it leads to a root, else from the estimate.
+fn root_from(input: &ImpactInput, guess: Option<f64>) -> Option<(f64, u32)> {
+    guess
+        .and_then(|g| root(input, g))
+        .or_else(|| root(input, estimate(input)))
 }
 
 /// Only `(ωi, θi)`, skipping the impulses: the window search's hot path.
 pub fn post_impact_state(input: &ImpactInput, guess: Option<f64>) -> Option<(f64, f64)> {
-    let (w, _) = root(input, guess.unwrap_or_else(|| estimate(input)))?;
+    let (w, _) = root_from(input, guess)?;
     let theta_i = input.theta0_rad + (input.omega0_rad_s + w) * input.impact_duration_s / 2.0;
     Some((w, theta_i))
 }

@@ -98,6 +98,25 @@ pub fn brent(f: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> Option<f64> 
     Some(b)
 }
 
+/// Where `inside` changes value in `[lo, hi]`, by bisection to `tol`, given
+/// that it differs at the two ends.
+pub fn bisect(inside: impl Fn(f64) -> bool, lo: f64, hi: f64, tol: f64) -> f64 {
+    let (mut a, mut b) = (lo, hi);
+    let at_a = inside(a);
+    while (b - a).abs() > tol {
+        let m = 0.5 * (a + b);
+        if m == a || m == b {
+            break;
+        }
+        if inside(m) == at_a {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
 /// The maximiser of `f` on `[lo, hi]` (Brent's parabolic/golden-section
 /// search; a local maximum where `f` is not unimodal there) and its value.
 pub fn maximise(f: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> Option<(f64, f64)> {

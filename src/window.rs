@@ -94,41 +94,62 @@ impl Window {
     }
 }
 
+/// Largest θ0 step (rad) across which an impact solve is warm-started: ωi
+/// moves by about 5 rad/s per rad of θ0 on the paper's data, so the last root
+/// is then within a Newton step or two.
+const WARM_START_RAD: f64 = 0.15;
+
 /// The landing window of one touchdown configuration.
 pub fn window(touchdown: &Touchdown, settings: &WindowSettings) -> Window {
-    let n = settings.scan_points.max(2);
-    let lo = settings.theta0_lo_rad;
-    let step = (settings.theta0_hi_rad - lo) / (n - 1) as f64;
-    let evaluations = std::cell::Cell::new(0u32);
-    // Refinement evaluations are close together: warm-start each impact
-    // solve from the last root.
-    let last_omega_i = std::cell::Cell::new(None);
+    // Each impact solve is warm-started from the last root when that was at
+    // a nearby θ0 (consecutive grid points, refinement steps); from a distant
+    // one the rigid-body estimate is the better start.
+    let last = std::cell::Cell::new((f64::NAN, f64::NAN));
     let margin = |theta0: f64| {
-        evaluations.set(evaluations.get() + 1);
-        let s = touchdown.margin(theta0, last_omega_i.get());
-        last_omega_i.set(s.omega_i_rad_s.is_finite().then_some(s.omega_i_rad_s));
+        let (theta_prev, omega_prev) = last.get();
+        let guess = ((theta0 - theta_prev).abs() <= WARM_START_RAD).then_some(omega_prev);
+        let s = touchdown.margin(theta0, guess.filter(|w| w.is_finite()));
+        last.set((theta0, s.omega_i_rad_s));
         s.margin_j
     };
-
-    // Scan, warm-starting each impact solve from the previous root.
-    let mut thetas = Vec::with_capacity(n);
-    let mut margins = Vec::with_capacity(n);
-    let mut guess = None;
-    for j in 0..n {
-        let theta0 = if j == n - 1 {
-            settings.theta0_hi_rad
-        } else {
-            lo + step * j as f64
-        };
-        let s = touchdown.margin(theta0, guess);
-        evaluations.set(evaluations.get() + 1);
-        guess = s.omega_i_rad_s.is_finite().then_some(s.omega_i_rad_s);
-        thetas.push(theta0);
-        margins.push(s.margin_j);
+    let (intervals, evaluations) = intervals(margin, settings);
+    let body = touchdown.body();
+    Window {
+        omega0_rad_s: touchdown.omega0_rad_s,
+        icm_kg_m2: touchdown.icm_kg_m2,
+        r_m: touchdown.r_m,
+        theta_f_min_rad: body.theta_f_min(),
+        theta_f_max_rad: body.theta_f_max(),
+        intervals,
+        evaluations,
     }
+}
+
+/// Every interval of `θ0` in the searched range where `margin(θ0) > 0`, and
+/// the number of margin evaluations spent.
+///
+/// `margin` must be continuous; an interval is missed only if it lies
+/// between two grid points and the margin has more than one local maximum
+/// within one grid step there.
+pub fn intervals(margin: impl Fn(f64) -> f64, settings: &WindowSettings) -> (Vec<Interval>, u32) {
+    let evaluations = std::cell::Cell::new(0u32);
+    let margin = |theta0: f64| {
+        evaluations.set(evaluations.get() + 1);
+        margin(theta0)
+    };
+    let n = settings.scan_points.max(2);
+    let lo = settings.theta0_lo_rad;
+    let hi = settings.theta0_hi_rad;
+    let thetas = linspace(lo, hi, n);
+    let margins: Vec<f64> = thetas.iter().map(|&t| margin(t)).collect();
 
     let tol = settings.edge_tol_rad;
-    let edge = |a: f64, b: f64| roots::brent(margin, a, b, tol).unwrap_or(0.5 * (a + b));
+    // Brent needs finite margins; where the impact has no root (margin −∞,
+    // not met on validated problems) bisect on the verdict instead.
+    let edge = |a: f64, b: f64| {
+        roots::brent(margin, a, b, tol)
+            .unwrap_or_else(|| roots::bisect(|t| margin(t) > 0.0, a, b, tol))
+    };
     // Edges in increasing θ0, each tagged with whether the margin rises
     // through it (an interval opens) or falls (it closes).
     let mut edges: Vec<(f64, bool)> = Vec::new();
@@ -150,13 +171,13 @@ pub fn window(touchdown: &Touchdown, settings: &WindowSettings) -> Window {
     }
     edges.sort_by(|a, b| a.0.total_cmp(&b.0));
 
-    let mut intervals = Vec::new();
+    let mut out = Vec::new();
     let mut open = if margins[0] > 0.0 { Some(lo) } else { None };
     for (theta, rising) in edges {
         match (open, rising) {
             (None, true) => open = Some(theta),
             (Some(start), false) => {
-                intervals.push(Interval {
+                out.push(Interval {
                     theta0_min_rad: start,
                     theta0_max_rad: theta,
                 });
@@ -168,22 +189,12 @@ pub fn window(touchdown: &Touchdown, settings: &WindowSettings) -> Window {
         }
     }
     if let Some(start) = open {
-        intervals.push(Interval {
+        out.push(Interval {
             theta0_min_rad: start,
-            theta0_max_rad: settings.theta0_hi_rad,
+            theta0_max_rad: hi,
         });
     }
-
-    let body = touchdown.body();
-    Window {
-        omega0_rad_s: touchdown.omega0_rad_s,
-        icm_kg_m2: touchdown.icm_kg_m2,
-        r_m: touchdown.r_m,
-        theta_f_min_rad: body.theta_f_min(),
-        theta_f_max_rad: body.theta_f_max(),
-        intervals,
-        evaluations: evaluations.get(),
-    }
+    (out, evaluations.get())
 }
 
 /// `n` values evenly spaced over `[lo, hi]`, ends included (`n = 1`: `lo`).

@@ -1,0 +1,405 @@
+//! The command line (assert_cmd): each command on the built-in problems, and
+//! bad input of every kind giving exit 2 and a message naming the key.
+
+use std::path::Path;
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn landing() -> Command {
+    Command::cargo_bin("landing").expect("binary built")
+}
+
+const DOUBLE: &str = include_str!("../../problems/paper-double.toml");
+
+#[test]
+fn evaluate_prints_the_state_as_json() {
+    let out = landing()
+        .args([
+            "evaluate",
+            "paper-double",
+            "--theta0",
+            "-0.1",
+            "--omega0",
+            "10",
+        ])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    for key in [
+        "theta0_rad",
+        "omega0_rad_s",
+        "icm_kg_m2",
+        "r_m",
+        "omega_i_rad_s",
+        "theta_i_rad",
+        "impulse_x_n_s",
+        "impulse_y_n_s",
+        "theta_f_min_rad",
+        "theta_f_max_rad",
+        "balanced",
+        "margin",
+        "theta_f_rad",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    // Icm = H / ω0 = 123.67 / 10 (Table 2).
+    approx::assert_relative_eq!(
+        v["icm_kg_m2"].as_f64().unwrap_or(0.0),
+        12.367,
+        max_relative = 1e-12
+    );
+    assert_eq!(v["balanced"], serde_json::Value::Bool(true));
+}
+
+#[test]
+fn evaluate_reports_a_fall_with_null_rest_angle() {
+    let out = landing()
+        .args([
+            "evaluate",
+            "paper-single",
+            "--theta0",
+            "0.5",
+            "--omega0",
+            "6",
+            "--rule",
+            "paper",
+        ])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    assert_eq!(v["balanced"], serde_json::Value::Bool(false));
+    assert!(v["margin"].as_f64().unwrap_or(0.0) < 0.0);
+    assert!(v["theta_f_rad"].is_null());
+}
+
+#[test]
+fn window_csv_has_the_exact_header_and_one_row_per_omega0() {
+    let out = landing()
+        .args([
+            "window",
+            "paper-single",
+            "--omega-steps",
+            "7",
+            "--format",
+            "csv",
+        ])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let mut rdr = csv::Reader::from_reader(out.as_slice());
+    let header: Vec<String> = rdr
+        .headers()
+        .expect("header")
+        .iter()
+        .map(String::from)
+        .collect();
+    assert_eq!(
+        header.join(","),
+        "omega0_rad_s,icm_kg_m2,r_m,interval,theta0_min_rad,theta0_max_rad,width_rad,time_in_window_s,theta_f_min_rad,theta_f_max_rad"
+    );
+    let rows: Vec<csv::StringRecord> = rdr.records().map(|r| r.expect("row")).collect();
+    assert_eq!(rows.len(), 7);
+    // First and last ω0 are H/Imax and H/Imin (Tables 1–2).
+    let w0 = |r: &csv::StringRecord| r[0].parse::<f64>().expect("number");
+    approx::assert_relative_eq!(w0(&rows[0]), 69.52 / 13.05, max_relative = 1e-15);
+    approx::assert_relative_eq!(w0(&rows[6]), 69.52 / 6.63, max_relative = 1e-15);
+}
+
+#[test]
+fn window_json_table_and_file_output() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("w.json");
+    landing()
+        .args(["window", "--omega0", "12", "--out"])
+        .arg(&path)
+        .assert()
+        .success();
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).expect("file")).expect("JSON");
+    assert_eq!(v["windows"].as_array().map(Vec::len), Some(1));
+    landing()
+        .args([
+            "window",
+            "paper-double",
+            "--omega-steps",
+            "3",
+            "--format",
+            "table",
+        ])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("°"));
+}
+
+/// An ω0 with no balanceable θ0 is a result: one row, window fields empty.
+/// Travelling backward at 20 m/s while rotating backward at H/Imin leaves
+/// no balanceable lean in the searched [−1.5, 1.5] rad.
+#[test]
+fn no_window_is_a_row_not_an_error() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("backward.toml");
+    std::fs::write(&path, DOUBLE.replace("vx0_m_s = 2.44", "vx0_m_s = -20.0")).expect("write");
+    let w0_max = (123.67 / 6.63).to_string();
+    let out = landing()
+        .args(["window", "--format", "csv", "--omega0", &w0_max])
+        .arg(&path)
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(out).expect("utf8");
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    assert_eq!(rows.len(), 1, "{text}");
+    let f: Vec<&str> = rows[0].split(',').collect();
+    assert_eq!(f.len(), 10, "{text}");
+    assert_eq!(&f[3..8], &["", "", "", "", ""], "{text}");
+}
+
+/// The committed results/paper is exactly what `landing reproduce` writes.
+#[test]
+fn reproduce_matches_the_committed_results() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    landing()
+        .args(["reproduce", "--out"])
+        .arg(dir.path())
+        .assert()
+        .success();
+    let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("results/paper");
+    let names = |d: &Path| {
+        let mut v: Vec<String> = std::fs::read_dir(d)
+            .expect("folder")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    };
+    assert_eq!(names(dir.path()), names(&committed));
+    for name in names(&committed) {
+        let fresh = std::fs::read(dir.path().join(&name)).expect("fresh");
+        let old = std::fs::read(committed.join(&name)).expect("committed");
+        assert!(
+            fresh == old,
+            "results/paper/{name} differs from what `landing reproduce` writes now: regenerate it"
+        );
+    }
+}
+
+/// A bad problem: `(description, file text, key the message must name)`.
+fn bad_problems() -> Vec<(&'static str, String, &'static str)> {
+    let d = DOUBLE;
+    vec![
+        (
+            "missing key",
+            d.replace("mass_kg = 72.5227", ""),
+            "gymnast.mass_kg",
+        ),
+        (
+            "unknown key",
+            d.replace("mass_kg = 72.5227", "mass_kg = 72.5227\nweight_kg = 3"),
+            "gymnast.weight_kg",
+        ),
+        ("unknown section", format!("{d}\n[extra]\nx = 1\n"), "extra"),
+        (
+            "wrong type",
+            d.replace("mass_kg = 72.5227", "mass_kg = \"heavy\""),
+            "gymnast.mass_kg",
+        ),
+        (
+            "NaN",
+            d.replace("mass_kg = 72.5227", "mass_kg = nan"),
+            "gymnast.mass_kg",
+        ),
+        (
+            "infinite",
+            d.replace("toe_m = 0.19", "toe_m = inf"),
+            "gymnast.toe_m",
+        ),
+        (
+            "non-positive mass",
+            d.replace("mass_kg = 72.5227", "mass_kg = -72.5"),
+            "gymnast.mass_kg",
+        ),
+        (
+            "zero length",
+            d.replace("heel_m = 0.05", "heel_m = 0"),
+            "gymnast.heel_m",
+        ),
+        (
+            "inertia_min >= inertia_max",
+            d.replace("inertia_min_kg_m2 = 6.63", "inertia_min_kg_m2 = 13.05"),
+            "gymnast.inertia_min_kg_m2",
+        ),
+        (
+            "curve does not cover",
+            d.replace(
+                "[[6.63, 0.68], [13.05, 0.88]]",
+                "[[7.0, 0.68], [13.05, 0.88]]",
+            ),
+            "gymnast.radius_curve",
+        ),
+        (
+            "curve unsorted",
+            d.replace(
+                "[[6.63, 0.68], [13.05, 0.88]]",
+                "[[13.05, 0.88], [6.63, 0.68]]",
+            ),
+            "gymnast.radius_curve[1]",
+        ),
+        (
+            "curve non-positive r",
+            d.replace(
+                "[[6.63, 0.68], [13.05, 0.88]]",
+                "[[6.63, -0.68], [13.05, 0.88]]",
+            ),
+            "gymnast.radius_curve[0]",
+        ),
+        (
+            "r <= toe",
+            d.replace(
+                "[[6.63, 0.68], [13.05, 0.88]]",
+                "[[6.63, 0.15], [13.05, 0.88]]",
+            ),
+            "gymnast.radius_curve",
+        ),
+        (
+            "vy0 >= 0",
+            d.replace("vy0_m_s = -6.51", "vy0_m_s = 1.0"),
+            "dismount.vy0_m_s",
+        ),
+        (
+            "vy0 and release both",
+            d.replace("vy0_m_s = -6.51", "vy0_m_s = -6.51\nrelease_vy_m_s = 3.87"),
+            "dismount.release_vy_m_s",
+        ),
+        (
+            "release without flight time",
+            d.replace("vy0_m_s = -6.51", "release_vy_m_s = 3.87"),
+            "dismount.flight_time_s",
+        ),
+        (
+            "flight too short",
+            d.replace(
+                "vy0_m_s = -6.51",
+                "release_vy_m_s = 3.87\nflight_time_s = 0.1",
+            ),
+            "dismount.flight_time_s",
+        ),
+        (
+            "zero angular momentum",
+            d.replace(
+                "angular_momentum_kg_m2_s = 123.67",
+                "angular_momentum_kg_m2_s = 0",
+            ),
+            "dismount.angular_momentum_kg_m2_s",
+        ),
+        (
+            "bad rule",
+            d.replace("balance_rule = \"capture\"", "balance_rule = \"magic\""),
+            "model.balance_rule",
+        ),
+        (
+            "negative impact duration",
+            d.replace("impact_duration_s = 0.04", "impact_duration_s = -0.04"),
+            "model.impact_duration_s",
+        ),
+        (
+            "missing section",
+            d.replace("[dismount]", "[dismount_typo]"),
+            "dismount_typo",
+        ),
+        (
+            "name not a string",
+            d.replace("name = \"Double", "name = 3\nx = \"Double"),
+            "name",
+        ),
+        (
+            "not TOML",
+            "this is = = not toml [".to_string(),
+            "not a valid TOML",
+        ),
+    ]
+}
+
+#[test]
+fn bad_problem_files_exit_2_naming_file_and_key_without_output() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let cases = bad_problems();
+    assert!(cases.len() >= 15);
+    for (k, (what, text, key)) in cases.into_iter().enumerate() {
+        let path = dir.path().join(format!("bad-{k}.toml"));
+        std::fs::write(&path, text).expect("write");
+        let out = dir.path().join(format!("out-{k}.csv"));
+        let assert = landing()
+            .arg("window")
+            .arg(&path)
+            .arg("--out")
+            .arg(&out)
+            .assert()
+            .code(2);
+        let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+        assert!(
+            stderr.contains(key),
+            "{what}: stderr does not name `{key}`: {stderr}"
+        );
+        assert!(
+            stderr.contains(&format!("bad-{k}.toml")),
+            "{what}: stderr does not name the file: {stderr}"
+        );
+        assert!(!stderr.contains("panicked"), "{what}: {stderr}");
+        assert!(!out.exists(), "{what}: output file written");
+        assert_eq!(
+            stderr.trim().lines().count(),
+            1,
+            "{what}: one message: {stderr}"
+        );
+    }
+}
+
+#[test]
+fn bad_flags_exit_2_naming_the_flag() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let missing_dir = dir.path().join("no/such/dir/w.csv");
+    let missing_dir = missing_dir.to_string_lossy().into_owned();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["window", "--omega0", "30"], "--omega0"),
+        (vec!["window", "--omega0", "nan"], "--omega0"),
+        (vec!["window", "--omega-steps", "0"], "--omega-steps"),
+        (vec!["window", "--omega-steps", "-3"], "--omega-steps"),
+        (vec!["window", "--rule", "magic"], "--rule"),
+        (vec!["window", "--format", "xml"], "--format"),
+        (vec!["window", "--out", &missing_dir], "--out"),
+        (
+            vec!["evaluate", "--theta0", "2", "--omega0", "10"],
+            "--theta0",
+        ),
+        (
+            vec!["evaluate", "--theta0", "-0.1", "--omega0", "1"],
+            "--omega0",
+        ),
+        (vec!["evaluate", "--omega0", "10"], "--theta0"),
+        (
+            vec!["window", "/no/such/problem.toml"],
+            "/no/such/problem.toml",
+        ),
+        (vec!["frobnicate"], "frobnicate"),
+    ];
+    for (args, key) in cases {
+        let assert = landing().args(&args).assert().code(2);
+        let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+        assert!(
+            stderr.contains(key),
+            "{args:?}: stderr does not name `{key}`: {stderr}"
+        );
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    }
+}

@@ -1,0 +1,51 @@
+//! Shared helpers.
+
+use landing::Problem;
+
+/// The built-in problems, Tables 1–2 of the paper (MODEL.md "Data").
+pub fn paper(name: &str) -> Problem {
+    Problem::builtin(name).expect("built-in problem")
+}
+
+/// Fixed-step RK4 integration of `Ia θ'' = m g (r sin θ + p)` (eqs. 4–5 with
+/// a CoP at `p`, MODEL.md signs) from `(θ, ω)` until `ω` changes sign or
+/// `|θ|` passes `limit`. Returns the angle where `ω = 0` (located within the
+/// last step by the cubic Hermite interpolant), or `None` if it never stops.
+/// Independent of the closed forms: no energy integral is used.
+pub fn integrate_to_rest(
+    k_per_s2: f64,
+    r: f64,
+    p: f64,
+    mut theta: f64,
+    mut omega: f64,
+    limit: f64,
+) -> Option<f64> {
+    let acc = |t: f64| k_per_s2 * (r * t.sin() + p);
+    let h = 2e-5;
+    for _ in 0..2_000_000 {
+        if theta.abs() > limit {
+            return None;
+        }
+        let (t0, w0) = (theta, omega);
+        let k1t = w0;
+        let k1w = acc(t0);
+        let k2t = w0 + 0.5 * h * k1w;
+        let k2w = acc(t0 + 0.5 * h * k1t);
+        let k3t = w0 + 0.5 * h * k2w;
+        let k3w = acc(t0 + 0.5 * h * k2t);
+        let k4t = w0 + h * k3w;
+        let k4w = acc(t0 + h * k3t);
+        theta = t0 + h / 6.0 * (k1t + 2.0 * k2t + 2.0 * k3t + k4t);
+        omega = w0 + h / 6.0 * (k1w + 2.0 * k2w + 2.0 * k3w + k4w);
+        if omega == 0.0 || omega.signum() != w0.signum() {
+            // ω is locally linear in time: the stop lies at fraction s of
+            // the step with ω(s) ≈ w0 + s (omega − w0); θ by Hermite.
+            let s = w0 / (w0 - omega);
+            let (a0, a1) = (acc(t0), acc(theta));
+            let hs = h * s;
+            // θ(t) ≈ t0 + w0 t + a0 t²/2 + (a1 − a0) t³ / (6 h)
+            return Some(t0 + w0 * hs + 0.5 * a0 * hs * hs + (a1 - a0) * hs * hs * hs / (6.0 * h));
+        }
+    }
+    None
+}

@@ -1,0 +1,9 @@
+//! The integration tests, one binary (ripgrep style): each module one part
+//! of the model or the command line.
+
+mod balance;
+mod cli;
+mod common;
+mod impact;
+mod reproduction;
+mod windows;
