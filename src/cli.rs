@@ -10,6 +10,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use landing::model::Touchdown;
 use landing::output;
+use landing::plan::{self as planner, Objective, PlanSettings};
 use landing::reproduce::{self, Reproduction};
 use landing::window::{self, WindowSettings};
 use landing::{BalanceRule, Problem};
@@ -36,6 +37,56 @@ enum Command {
     Window(WindowArgs),
     /// Regenerate the paper's Figs. 4–9 and REPORT.md for both dismounts.
     Reproduce(ReproduceArgs),
+    /// Recommended landing targets: the most robust touchdown (θ0, Icm, ω0).
+    Plan(PlanArgs),
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum ObjectiveArg {
+    /// Monte Carlo stick probability, ties broken by robust radius.
+    Stick,
+    /// Distance to the nearer fall boundary.
+    Margin,
+    /// Time in window.
+    Time,
+    /// Robust radius (standard deviations).
+    Robust,
+}
+
+impl From<ObjectiveArg> for Objective {
+    fn from(o: ObjectiveArg) -> Self {
+        match o {
+            ObjectiveArg::Stick => Objective::StickProbability,
+            ObjectiveArg::Margin => Objective::Margin,
+            ObjectiveArg::Time => Objective::TimeInWindow,
+            ObjectiveArg::Robust => Objective::RobustRadius,
+        }
+    }
+}
+
+#[derive(Debug, Args)]
+struct PlanArgs {
+    /// Problem files or built-in names (default: both built-in paper dismounts).
+    problems: Vec<String>,
+    /// What to maximise.
+    #[arg(long, value_enum, default_value = "stick")]
+    objective: ObjectiveArg,
+    /// Monte Carlo samples, in [1, 10000000].
+    #[arg(long, default_value_t = 100_000, allow_hyphen_values = true)]
+    samples: usize,
+    /// Random seed: the same seed gives the same numbers.
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
+    seed: u64,
+    /// Balance rule (default: each problem's `model.balance_rule`).
+    #[arg(long, value_enum)]
+    rule: Option<Rule>,
+    /// Output format (default: table on a terminal or without --out; json
+    /// for a .json --out).
+    #[arg(long, value_enum)]
+    format: Option<Format>,
+    /// Write to this file (atomically) instead of standard output.
+    #[arg(long)]
+    out: Option<PathBuf>,
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -140,6 +191,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Evaluate(a) => evaluate(a),
         Command::Window(a) => window(a),
         Command::Reproduce(a) => reproduce(a),
+        Command::Plan(a) => plan(a),
     }
 }
 
@@ -265,4 +317,62 @@ fn reproduce(a: ReproduceArgs) -> Result<(), Failure> {
         main.rule.as_str()
     );
     Ok(())
+}
+
+fn plan(a: PlanArgs) -> Result<(), Failure> {
+    if a.samples == 0 || a.samples > 10_000_000 {
+        return Err(usage(anyhow!(
+            "flag --samples = {}: expected a count in [1, 10000000]",
+            a.samples
+        )));
+    }
+    let specs = if a.problems.is_empty() {
+        vec!["paper-single".to_string(), "paper-double".to_string()]
+    } else {
+        a.problems.clone()
+    };
+    // Every problem is validated before any work.
+    let problems = specs
+        .iter()
+        .map(|s| load(s))
+        .collect::<Result<Vec<_>, _>>()?;
+    let format = match a.format {
+        Some(Format::Csv) => {
+            return Err(usage(anyhow!(
+                "flag --format = csv: expected table or json for plan"
+            )))
+        }
+        Some(f) => f,
+        None => match &a.out {
+            Some(p) if p.extension().is_some_and(|e| e == "json") => Format::Json,
+            _ => Format::Table,
+        },
+    };
+    let plans: Vec<_> = problems
+        .iter()
+        .map(|p| {
+            let mut settings = PlanSettings::new(rule_of(p, a.rule));
+            settings.objective = a.objective.into();
+            settings.samples = a.samples;
+            settings.seed = a.seed;
+            planner::plan(p, &settings)
+        })
+        .collect();
+    let text = match format {
+        Format::Json if plans.len() == 1 => output::json(&plans[0]),
+        Format::Json => output::json(&plans),
+        _ => plans
+            .iter()
+            .zip(&problems)
+            .map(|(plan, p)| output::plan_table(plan, p.gymnast.inertia_max_kg_m2))
+            .collect::<Vec<_>>()
+            .join("\n"),
+    };
+    match a.out {
+        Some(path) => write_file(&path, &text),
+        None => {
+            print!("{text}");
+            Ok(())
+        }
+    }
 }

@@ -11,10 +11,12 @@ pub mod balance;
 pub mod impact;
 pub mod model;
 pub mod output;
+pub mod plan;
 pub mod plot;
 pub mod problem;
 pub mod reproduce;
 pub mod roots;
+pub mod stats;
 pub mod window;
 
 pub use balance::BalanceRule;

@@ -199,3 +199,135 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> io::Result<()> {
     }
     result
 }
+
+/// A plan as a table for people: degrees, milliseconds and percent.
+pub fn plan_table(plan: &crate::plan::Plan, inertia_max_kg_m2: f64) -> String {
+    use crate::plan::{Objective, Target};
+    let mut s = String::new();
+    let u = &plan.uncertainty;
+    let _ = writeln!(s, "{}", plan.problem);
+    let _ = writeln!(
+        s,
+        "objective: {}{}; {} Monte Carlo samples, seed {}; balance rule {}",
+        plan.objective.as_str().replace('_', " "),
+        if plan.objective == Objective::StickProbability {
+            " (ties: robust radius)"
+        } else {
+            ""
+        },
+        plan.samples,
+        plan.seed,
+        plan.rule.as_str()
+    );
+    let _ = writeln!(
+        s,
+        "uncertainty (1 sd): touchdown timing {:.1} ms, Icm {} kg m², H {:.1} %, vx0 {} m/s, vy0 {} m/s\n",
+        1e3 * u.touchdown_timing_s,
+        u.icm_kg_m2,
+        100.0 * u.angular_momentum_rel,
+        u.vx0_m_s,
+        u.vy0_m_s
+    );
+    if plan.targets.is_empty() {
+        let _ = writeln!(
+            s,
+            "no target: no balanceable landing exists for this gymnast and dismount."
+        );
+        return s;
+    }
+    let _ = writeln!(
+        s,
+        "{:>4} {:<18} {:>7} {:>9} {:>8} {:>15} {:>8} {:>9} {:>8} {:>15} {:>22}",
+        "rank",
+        "optimises",
+        "θ0 °",
+        "Icm kgm²",
+        "ω0 rad/s",
+        "window °",
+        "margin °",
+        "±time ms",
+        "in win ms",
+        "robust σ (samp)",
+        "stick % [95% CI]"
+    );
+    let row = |s: &mut String, label: &str, t: &Target| {
+        let _ = writeln!(
+            s,
+            "{:>4} {:<18} {:>7.2} {:>9.3} {:>8.3} {:>15} {:>8.2} {:>9.2} {:>8.2} {:>15} {:>22}",
+            label,
+            t.optimises.map_or("(baseline)", Objective::as_str),
+            t.theta0_deg,
+            t.icm_kg_m2,
+            t.omega0_rad_s,
+            format!(
+                "{:+.2}…{:+.2}",
+                t.window_min_rad.to_degrees(),
+                t.window_max_rad.to_degrees()
+            ),
+            t.margin_rad.to_degrees(),
+            1e3 * t.timing_tolerance_s,
+            1e3 * t.time_in_window_s,
+            format!(
+                "{} ({})",
+                fmt_opt(t.robust_radius_sigma),
+                fmt_opt(t.robust_radius_sigma_sampled)
+            ),
+            format!(
+                "{:.2} [{:.2}, {:.2}]",
+                100.0 * t.stick_probability,
+                100.0 * t.stick_probability_ci95[0],
+                100.0 * t.stick_probability_ci95[1]
+            )
+        );
+    };
+    for t in &plan.targets {
+        row(&mut s, &t.rank.to_string(), t);
+    }
+    if let Some(b) = &plan.baseline {
+        row(&mut s, "base", b);
+    }
+    let best = &plan.targets[0];
+    let lean = if best.theta0_rad < 0.0 {
+        "forward"
+    } else {
+        "backward"
+    };
+    let _ = writeln!(
+        s,
+        "\nrecommended: touch down leaning {:.1}° {lean}, body at Icm {:.2} kg m² ({:.2} kg m² short of straight), \
+         rotating at {:.2} rad/s; you may be {:.1} ms early or late; with the variability above you stick it {:.1} % of the time.",
+        best.theta0_deg.abs(),
+        best.icm_kg_m2,
+        inertia_max_kg_m2 - best.icm_kg_m2,
+        best.omega0_rad_s,
+        1e3 * best.timing_tolerance_s,
+        100.0 * best.stick_probability
+    );
+    if let Some(b) = &plan.baseline {
+        let _ = writeln!(
+            s,
+            "baseline (the paper's conclusion: window centre at the largest Icm): stick {:.2} %; the plan gains {:+.2} points, margin {:+.2}°.",
+            100.0 * b.stick_probability,
+            100.0 * (best.stick_probability - b.stick_probability),
+            (best.margin_rad - b.margin_rad).to_degrees()
+        );
+    }
+    if let (Some(first), Some(last)) = (plan.pareto.first(), plan.pareto.last()) {
+        let _ = writeln!(
+            s,
+            "Pareto front over Icm ({} points): margin {:.2}° with {:.2} ms in window at Icm {:.2}, to margin {:.2}° with {:.2} ms at Icm {:.2}.",
+            plan.pareto.len(),
+            first.margin_rad.to_degrees(),
+            1e3 * first.time_in_window_s,
+            first.icm_kg_m2,
+            last.margin_rad.to_degrees(),
+            1e3 * last.time_in_window_s,
+            last.icm_kg_m2
+        );
+    }
+    s
+}
+
+fn fmt_opt(x: Option<f64>) -> String {
+    x.map_or_else(|| "∞".to_string(), |v| format!("{v:.3}"))
+}

@@ -94,8 +94,12 @@ impl Gymnast {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Dismount {
     /// Flight angular momentum about the CM, `Hcm` (kg m²/s), positive
-    /// backward.
+    /// backward. For a problem that gives a range instead, its midpoint (what
+    /// `window` and `evaluate` use).
     pub angular_momentum_kg_m2_s: f64,
+    /// `[lo, hi]` (kg m²/s) when the gymnast may choose how much rotation to
+    /// generate: the planner then searches `H` too.
+    pub angular_momentum_range_kg_m2_s: Option<[f64; 2]>,
     /// Pre-impact CM velocity, forward (m/s).
     pub vx0_m_s: f64,
     /// Pre-impact CM velocity, up (m/s); negative (falling).
@@ -123,6 +127,55 @@ impl Default for ModelSettings {
     }
 }
 
+/// Standard deviations of what the gymnast does not control exactly, for
+/// the planner's robustness figures (`[uncertainty]`; README.md gives the
+/// reasons for the defaults).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Uncertainty {
+    /// Touchdown early or late (s): moves `θ0` by `ω0 · dt`.
+    pub touchdown_timing_s: f64,
+    /// Body configuration at touchdown (kg m²): changes `ω0 = H / Icm` and `r`.
+    pub icm_kg_m2: f64,
+    /// Flight angular momentum, relative (1 = 100 %).
+    pub angular_momentum_rel: f64,
+    pub vx0_m_s: f64,
+    pub vy0_m_s: f64,
+}
+
+impl Default for Uncertainty {
+    fn default() -> Self {
+        Uncertainty {
+            touchdown_timing_s: 0.005,
+            icm_kg_m2: 0.2,
+            angular_momentum_rel: 0.02,
+            vx0_m_s: 0.05,
+            vy0_m_s: 0.05,
+        }
+    }
+}
+
+impl Uncertainty {
+    /// The standard deviations in a fixed order (timing, Icm, H, vx0, vy0).
+    pub fn sigmas(&self) -> [f64; 5] {
+        [
+            self.touchdown_timing_s,
+            self.icm_kg_m2,
+            self.angular_momentum_rel,
+            self.vx0_m_s,
+            self.vy0_m_s,
+        ]
+    }
+}
+
+/// A landing strategy's restriction of the touchdown configuration
+/// (`[strategy]`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Strategy {
+    /// `[lo, hi]` (kg m²) inside the body's range: a layout landing near
+    /// `inertia_max`, a tucked or piked one lower.
+    pub touchdown_icm_range_kg_m2: Option<[f64; 2]>,
+}
+
 /// A validated problem.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Problem {
@@ -132,6 +185,8 @@ pub struct Problem {
     pub gymnast: Gymnast,
     pub dismount: Dismount,
     pub model: ModelSettings,
+    pub uncertainty: Uncertainty,
+    pub strategy: Strategy,
 }
 
 /// The built-in problems: `(name, TOML text)`, Tables 1–2 of the paper.
@@ -186,6 +241,30 @@ impl Problem {
         Reader { file }.problem(&table)
     }
 
+    /// The `Icm` range the planner may choose at touchdown: the strategy's,
+    /// else the body's.
+    pub fn touchdown_icm_range(&self) -> (f64, f64) {
+        match self.strategy.touchdown_icm_range_kg_m2 {
+            Some([lo, hi]) => (lo, hi),
+            None => (
+                self.gymnast.inertia_min_kg_m2,
+                self.gymnast.inertia_max_kg_m2,
+            ),
+        }
+    }
+
+    /// The angular momentum range the planner may choose (a single value
+    /// when the dismount fixes it).
+    pub fn angular_momentum_range(&self) -> (f64, f64) {
+        match self.dismount.angular_momentum_range_kg_m2_s {
+            Some([lo, hi]) => (lo, hi),
+            None => (
+                self.dismount.angular_momentum_kg_m2_s,
+                self.dismount.angular_momentum_kg_m2_s,
+            ),
+        }
+    }
+
     /// `ω0` over `[H/Imax, H/Imin]` (paper, "Methods").
     pub fn omega0_range(&self) -> (f64, f64) {
         let h = self.dismount.angular_momentum_kg_m2_s;
@@ -212,7 +291,14 @@ struct Reader<'a> {
     file: &'a str,
 }
 
-const TOP_KEYS: &[&str] = &["name", "gymnast", "dismount", "model"];
+const TOP_KEYS: &[&str] = &[
+    "name",
+    "gymnast",
+    "dismount",
+    "model",
+    "uncertainty",
+    "strategy",
+];
 const GYMNAST_KEYS: &[&str] = &[
     "height_m",
     "mass_kg",
@@ -224,12 +310,21 @@ const GYMNAST_KEYS: &[&str] = &[
 ];
 const DISMOUNT_KEYS: &[&str] = &[
     "angular_momentum_kg_m2_s",
+    "angular_momentum_range_kg_m2_s",
     "vx0_m_s",
     "vy0_m_s",
     "release_vy_m_s",
     "flight_time_s",
 ];
 const MODEL_KEYS: &[&str] = &["impact_duration_s", "gravity_m_s2", "balance_rule"];
+const UNCERTAINTY_KEYS: &[&str] = &[
+    "touchdown_timing_s",
+    "icm_kg_m2",
+    "angular_momentum_rel",
+    "vx0_m_s",
+    "vy0_m_s",
+];
+const STRATEGY_KEYS: &[&str] = &["touchdown_icm_range_kg_m2"];
 
 impl Reader<'_> {
     fn invalid(&self, key: &str, value: impl std::fmt::Display, allowed: &str) -> ProblemError {
@@ -323,12 +418,24 @@ impl Reader<'_> {
         };
         let gymnast = self.gymnast(g)?;
         let dismount = self.dismount(d, model.gravity_m_s2)?;
+        let uncertainty = match self.section(top, "uncertainty", false)? {
+            Some(u) => self.uncertainty(u)?,
+            None => Uncertainty::default(),
+        };
+        let strategy = match self.section(top, "strategy", false)? {
+            Some(t) => self.strategy(t, &gymnast)?,
+            None => Strategy {
+                touchdown_icm_range_kg_m2: None,
+            },
+        };
         Ok(Problem {
             name,
             source: self.file.to_string(),
             gymnast,
             dismount,
             model,
+            uncertainty,
+            strategy,
         })
     }
 
@@ -454,13 +561,29 @@ impl Reader<'_> {
     fn dismount(&self, t: &Table, gravity: f64) -> Result<Dismount, ProblemError> {
         self.only(t, "dismount.", DISMOUNT_KEYS)?;
         let s = "dismount";
-        let h = self.required(
+        const H: &str = "a positive (backward) angular momentum in kg m²/s";
+        let h = self.number(t, s, "angular_momentum_kg_m2_s", |x| x > 0.0, H)?;
+        let range = self.pair(
             t,
-            s,
-            "angular_momentum_kg_m2_s",
-            |x| x > 0.0,
-            "a positive (backward) angular momentum in kg m²/s",
+            "dismount.angular_momentum_range_kg_m2_s",
+            "angular_momentum_range_kg_m2_s",
+            |lo, hi| lo > 0.0 && lo <= hi,
+            "[lo, hi] in kg m²/s with 0 < lo <= hi",
         )?;
+        let one_of =
+            "either dismount.angular_momentum_kg_m2_s or dismount.angular_momentum_range_kg_m2_s";
+        let (h, range) = match (h, range) {
+            (Some(h), None) => (h, None),
+            (None, Some([lo, hi])) => (0.5 * (lo + hi), Some([lo, hi])),
+            (Some(_), Some(_)) => {
+                return Err(self.invalid(
+                    "dismount.angular_momentum_range_kg_m2_s",
+                    &t["angular_momentum_range_kg_m2_s"],
+                    &format!("{one_of}, not both"),
+                ))
+            }
+            (None, None) => return Err(self.missing("dismount.angular_momentum_kg_m2_s", one_of)),
+        };
         let vx0 = self.required(t, s, "vx0_m_s", |_| true, "a finite velocity in m/s")?;
         let vy0 = self.number(
             t,
@@ -507,9 +630,86 @@ impl Reader<'_> {
         };
         Ok(Dismount {
             angular_momentum_kg_m2_s: h,
+            angular_momentum_range_kg_m2_s: range,
             vx0_m_s: vx0,
             vy0_m_s: vy0,
             release,
+        })
+    }
+
+    /// A `[lo, hi]` pair of finite numbers satisfying `ok`.
+    fn pair(
+        &self,
+        t: &Table,
+        dotted: &str,
+        key: &str,
+        ok: impl Fn(f64, f64) -> bool,
+        allowed: &str,
+    ) -> Result<Option<[f64; 2]>, ProblemError> {
+        let Some(v) = t.get(key) else {
+            return Ok(None);
+        };
+        let nums: Option<Vec<f64>> = match v {
+            Value::Array(a) if a.len() == 2 => a
+                .iter()
+                .map(|x| match x {
+                    Value::Float(f) => Some(*f),
+                    Value::Integer(i) => Some(*i as f64),
+                    _ => None,
+                })
+                .collect(),
+            _ => None,
+        };
+        match nums {
+            Some(p) if p.iter().all(|x| x.is_finite()) && ok(p[0], p[1]) => Ok(Some([p[0], p[1]])),
+            _ => Err(self.invalid(dotted, v, allowed)),
+        }
+    }
+
+    fn uncertainty(&self, t: &Table) -> Result<Uncertainty, ProblemError> {
+        self.only(t, "uncertainty.", UNCERTAINTY_KEYS)?;
+        let d = Uncertainty::default();
+        let s = "uncertainty";
+        let sd = |key: &str, unit: &str, default: f64| -> Result<f64, ProblemError> {
+            Ok(self
+                .number(
+                    t,
+                    s,
+                    key,
+                    |x| x >= 0.0,
+                    &format!("a standard deviation >= 0 in {unit}"),
+                )?
+                .unwrap_or(default))
+        };
+        Ok(Uncertainty {
+            touchdown_timing_s: sd("touchdown_timing_s", "s", d.touchdown_timing_s)?,
+            icm_kg_m2: sd("icm_kg_m2", "kg m²", d.icm_kg_m2)?,
+            angular_momentum_rel: sd(
+                "angular_momentum_rel",
+                "units of H (0.02 = 2 %)",
+                d.angular_momentum_rel,
+            )?,
+            vx0_m_s: sd("vx0_m_s", "m/s", d.vx0_m_s)?,
+            vy0_m_s: sd("vy0_m_s", "m/s", d.vy0_m_s)?,
+        })
+    }
+
+    fn strategy(&self, t: &Table, g: &Gymnast) -> Result<Strategy, ProblemError> {
+        self.only(t, "strategy.", STRATEGY_KEYS)?;
+        let (imin, imax) = (g.inertia_min_kg_m2, g.inertia_max_kg_m2);
+        let range = self.pair(
+            t,
+            "strategy.touchdown_icm_range_kg_m2",
+            "touchdown_icm_range_kg_m2",
+            |lo, hi| lo >= imin && hi <= imax && lo <= hi,
+            &format!(
+                "[lo, hi] in kg m² with inertia_min_kg_m2 = {} <= lo <= hi <= inertia_max_kg_m2 = {}",
+                fmt_num(imin),
+                fmt_num(imax)
+            ),
+        )?;
+        Ok(Strategy {
+            touchdown_icm_range_kg_m2: range,
         })
     }
 

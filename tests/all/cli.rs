@@ -403,3 +403,202 @@ fn bad_flags_exit_2_naming_the_flag() {
         assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
     }
 }
+
+#[test]
+fn plan_with_no_problem_plans_both_paper_dismounts() {
+    let out = landing()
+        .args(["plan", "--samples", "2000"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(out).expect("utf8");
+    assert!(
+        text.contains("Single backward somersault") && text.contains("Double backward somersault"),
+        "{text}"
+    );
+    assert!(text.contains("recommended: touch down leaning"), "{text}");
+}
+
+#[test]
+fn plan_json_has_the_documented_shape() {
+    let out = landing()
+        .args([
+            "plan",
+            "paper-double",
+            "--format",
+            "json",
+            "--samples",
+            "2000",
+            "--seed",
+            "3",
+        ])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    for key in [
+        "problem",
+        "objective",
+        "seed",
+        "samples",
+        "uncertainty",
+        "targets",
+        "baseline",
+        "pareto",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(v["seed"], 3);
+    assert_eq!(v["samples"], 2000);
+    let t = &v["targets"][0];
+    for key in [
+        "rank",
+        "theta0_rad",
+        "theta0_deg",
+        "omega0_rad_s",
+        "icm_kg_m2",
+        "r_m",
+        "window_min_rad",
+        "window_max_rad",
+        "margin_rad",
+        "timing_tolerance_s",
+        "time_in_window_s",
+        "robust_radius_sigma",
+        "robust_radius_sigma_sampled",
+        "stick_probability",
+        "stick_probability_ci95",
+    ] {
+        assert!(t.get(key).is_some(), "target misses {key}");
+    }
+    assert_eq!(t["rank"], 1);
+}
+
+/// Same seed, same output, byte for byte; another seed, other numbers. The
+/// committed results/plan files are what the default plan writes.
+#[test]
+fn plan_is_deterministic_and_matches_the_committed_results() {
+    let run = |args: &[&str]| {
+        landing()
+            .args(args)
+            .assert()
+            .success()
+            .get_output()
+            .stdout
+            .clone()
+    };
+    let a = run(&[
+        "plan",
+        "paper-single",
+        "--format",
+        "json",
+        "--samples",
+        "3000",
+    ]);
+    let b = run(&[
+        "plan",
+        "paper-single",
+        "--format",
+        "json",
+        "--samples",
+        "3000",
+    ]);
+    let c = run(&[
+        "plan",
+        "paper-single",
+        "--format",
+        "json",
+        "--samples",
+        "3000",
+        "--seed",
+        "2",
+    ]);
+    assert!(a == b, "same seed, different output");
+    assert!(a != c, "seed has no effect");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for name in ["paper-single", "paper-double"] {
+        let fresh = run(&["plan", name, "--format", "json"]);
+        let committed =
+            std::fs::read(root.join(format!("results/plan/{name}.json"))).expect("committed");
+        assert!(fresh == committed, "results/plan/{name}.json differs from `landing plan {name} --format json`: regenerate it");
+    }
+    let table = run(&["plan"]);
+    let committed = std::fs::read(root.join("results/plan/paper.txt")).expect("committed");
+    assert!(
+        table == committed,
+        "results/plan/paper.txt differs from `landing plan`: regenerate it"
+    );
+}
+
+#[test]
+fn plan_without_a_landing_says_no_target_and_exits_0() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("backward.toml");
+    std::fs::write(&path, DOUBLE.replace("vx0_m_s = 2.44", "vx0_m_s = -60.0")).expect("write");
+    landing()
+        .args(["plan", "--samples", "500"])
+        .arg(&path)
+        .assert()
+        .code(0)
+        .stdout(predicate::str::contains("no target"));
+}
+
+#[test]
+fn plan_bad_flags_exit_2() {
+    for (args, key) in [
+        (vec!["plan", "--samples", "0"], "--samples"),
+        (vec!["plan", "--samples", "-5"], "--samples"),
+        (vec!["plan", "--objective", "luck"], "--objective"),
+        (vec!["plan", "--seed", "x"], "--seed"),
+        (vec!["plan", "--format", "csv"], "--format"),
+        (vec!["plan", "paper-triple"], "paper-triple"),
+    ] {
+        let assert = landing().args(&args).assert().code(2);
+        let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+        assert!(stderr.contains(key), "{args:?}: {stderr}");
+    }
+}
+
+#[test]
+fn bad_uncertainty_and_strategy_sections_exit_2() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    for (k, (extra, key)) in [
+        (
+            "[uncertainty]\ntouchdown_timing_s = -0.01\n",
+            "uncertainty.touchdown_timing_s",
+        ),
+        ("[uncertainty]\nwind_m_s = 1.0\n", "uncertainty.wind_m_s"),
+        (
+            "[strategy]\ntouchdown_icm_range_kg_m2 = [5.0, 9.0]\n",
+            "strategy.touchdown_icm_range_kg_m2",
+        ),
+        (
+            "[strategy]\ntouchdown_icm_range_kg_m2 = [10.0, 9.0]\n",
+            "strategy.touchdown_icm_range_kg_m2",
+        ),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let path = dir.path().join(format!("u{k}.toml"));
+        std::fs::write(&path, format!("{DOUBLE}\n{extra}")).expect("write");
+        let assert = landing().arg("plan").arg(&path).assert().code(2);
+        let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+        assert!(stderr.contains(key), "{extra}: {stderr}");
+    }
+    let both = DOUBLE.replace(
+        "angular_momentum_kg_m2_s = 123.67",
+        "angular_momentum_kg_m2_s = 123.67\nangular_momentum_range_kg_m2_s = [100.0, 130.0]",
+    );
+    let path = dir.path().join("both.toml");
+    std::fs::write(&path, both).expect("write");
+    let assert = landing().arg("plan").arg(&path).assert().code(2);
+    let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+    assert!(
+        stderr.contains("dismount.angular_momentum_range_kg_m2_s"),
+        "{stderr}"
+    );
+}

@@ -5,5 +5,6 @@ mod balance;
 mod cli;
 mod common;
 mod impact;
+mod plan;
 mod reproduction;
 mod windows;

@@ -1,0 +1,180 @@
+//! Random numbers and the normal distribution, kept in the crate so that a
+//! seed gives the same numbers on every build.
+
+/// xoshiro256** (Blackman & Vigna, 2018), seeded through SplitMix64 as its
+/// authors recommend.
+#[derive(Debug, Clone)]
+pub struct Rng {
+    s: [u64; 4],
+}
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        let mut x = seed;
+        let mut next = || {
+            x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = x;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        };
+        Rng {
+            s: [next(), next(), next(), next()],
+        }
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        let result = self.s[1].wrapping_mul(5).rotate_left(7).wrapping_mul(9);
+        let t = self.s[1] << 17;
+        self.s[2] ^= self.s[0];
+        self.s[3] ^= self.s[1];
+        self.s[1] ^= self.s[2];
+        self.s[0] ^= self.s[3];
+        self.s[2] ^= t;
+        self.s[3] = self.s[3].rotate_left(45);
+        result
+    }
+
+    /// Uniform in (0, 1): 53 random bits, never exactly 0.
+    pub fn uniform(&mut self) -> f64 {
+        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+
+    /// A pair of independent standard normal deviates (Box–Muller).
+    pub fn normal_pair(&mut self) -> (f64, f64) {
+        let r = (-2.0 * self.uniform().ln()).sqrt();
+        let (s, c) = (std::f64::consts::TAU * self.uniform()).sin_cos();
+        (r * c, r * s)
+    }
+}
+
+/// Standard normal CDF `Φ(x) = erfc(−x/√2)/2`.
+pub fn normal_cdf(x: f64) -> f64 {
+    0.5 * libm::erfc(-x / std::f64::consts::SQRT_2)
+}
+
+/// Standard normal density.
+pub fn normal_pdf(x: f64) -> f64 {
+    (-0.5 * x * x).exp() / (std::f64::consts::TAU).sqrt()
+}
+
+/// `P(X ≥ 0, Y ≥ 0)` for jointly normal `X = a + u·z`, `Y = b + v·z`,
+/// `z ~ N(0, I)`: the probability that both of two linearised constraints
+/// hold. Computed as `∫ φ(t) P(Y ≥ 0 | X = a + |u| t) dt` over `X ≥ 0` by
+/// composite Simpson's rule over ±8.5 standard deviations,
+/// exact in the limits `|ρ| = 1` and `u = 0` or `v = 0`.
+pub fn both_nonnegative(a: f64, u: &[f64], b: f64, v: &[f64]) -> f64 {
+    let su = u.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let sv = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let step = |x: f64| if x >= 0.0 { 1.0 } else { 0.0 };
+    match (su > 0.0, sv > 0.0) {
+        (false, false) => return step(a) * step(b),
+        (false, true) => return step(a) * normal_cdf(b / sv),
+        (true, false) => return step(b) * normal_cdf(a / su),
+        _ => {}
+    }
+    let rho = (u.iter().zip(v).map(|(x, y)| x * y).sum::<f64>() / (su * sv)).clamp(-1.0, 1.0);
+    let (ha, hb) = (a / su, b / sv);
+    let rest = (1.0 - rho * rho).sqrt();
+    if rest < 1e-9 {
+        // Y is a multiple of X: both ≥ 0 is an interval of the one deviate.
+        return if rho > 0.0 {
+            normal_cdf(ha.min(hb))
+        } else {
+            (normal_cdf(ha) + normal_cdf(hb) - 1.0).max(0.0)
+        };
+    }
+    // X ≥ 0 ⇔ t ≥ −ha, with t the standardised X; given t, Y's standardised
+    // value is ρ t + √(1−ρ²) w, w ~ N(0, 1).
+    let lo = (-ha).max(-8.5);
+    let hi = 8.5;
+    if lo >= hi {
+        return 0.0;
+    }
+    let f = |t: f64| normal_pdf(t) * normal_cdf((hb + rho * t) / rest);
+    // The conditional factor steps from 0 to 1 over a width ~ √(1−ρ²)/|ρ|
+    // around t* = −hb/ρ: give that stretch panels of its own.
+    let mut cuts = vec![lo, hi];
+    if rho.abs() > 1e-12 {
+        let centre = -hb / rho;
+        let w = 8.0 * rest / rho.abs();
+        cuts.extend(
+            [centre - w, centre + w]
+                .into_iter()
+                .filter(|c| *c > lo && *c < hi),
+        );
+    }
+    cuts.sort_by(f64::total_cmp);
+    let total: f64 = cuts.windows(2).map(|p| simpson(&f, p[0], p[1], 200)).sum();
+    total.clamp(0.0, 1.0)
+}
+
+/// Composite Simpson's rule with `n` (even) panels.
+fn simpson(f: &impl Fn(f64) -> f64, lo: f64, hi: f64, n: usize) -> f64 {
+    let h = (hi - lo) / n as f64;
+    let mut sum = f(lo) + f(hi);
+    for k in 1..n {
+        sum += if k % 2 == 1 { 4.0 } else { 2.0 } * f(lo + h * k as f64);
+    }
+    sum * h / 3.0
+}
+
+/// Wilson score interval at 95 % for `k` successes in `n` trials.
+pub fn wilson_95(k: u64, n: u64) -> [f64; 2] {
+    if n == 0 {
+        return [0.0, 1.0];
+    }
+    let z = 1.959_963_984_540_054;
+    let n = n as f64;
+    let p = k as f64 / n;
+    let denom = 1.0 + z * z / n;
+    let centre = (p + z * z / (2.0 * n)) / denom;
+    let half = z * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt() / denom;
+    [(centre - half).max(0.0), (centre + half).min(1.0)]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn normal_cdf_reference_values() {
+        // Φ(1.959963984540054) = 0.975 (definition of the 95 % quantile);
+        // Φ(−1) = 0.15865525393145707 (Abramowitz & Stegun, table 26.1).
+        approx::assert_abs_diff_eq!(normal_cdf(1.959_963_984_540_054), 0.975, epsilon = 1e-15);
+        approx::assert_abs_diff_eq!(normal_cdf(-1.0), 0.158_655_253_931_457_07, epsilon = 1e-15);
+    }
+
+    #[test]
+    fn both_nonnegative_matches_independent_and_opposite_cases() {
+        // Independent: the product of the two marginals (Simpson error ~1e-8).
+        let p = both_nonnegative(0.5, &[1.0, 0.0], -0.3, &[0.0, 2.0]);
+        approx::assert_abs_diff_eq!(p, normal_cdf(0.5) * normal_cdf(-0.15), epsilon = 2e-8);
+        // Opposite: X = 1 + z, Y = 1 − z: P(−1 ≤ z ≤ 1) = 2Φ(1) − 1.
+        let p = both_nonnegative(1.0, &[1.0], 1.0, &[-1.0]);
+        approx::assert_abs_diff_eq!(p, 2.0 * normal_cdf(1.0) - 1.0, epsilon = 1e-12);
+        // Nearly opposite (ρ = −1 + 5e-9): continuous with the limit; the
+        // difference is O(1e-4) in Y's spread, so 1e-5 bounds it.
+        let p = both_nonnegative(1.0, &[1.0, 0.0], 1.0, &[-1.0, 1e-4]);
+        approx::assert_abs_diff_eq!(p, 2.0 * normal_cdf(1.0) - 1.0, epsilon = 1e-5);
+    }
+
+    #[test]
+    fn same_seed_same_numbers() {
+        let mut a = Rng::new(1);
+        let mut b = Rng::new(1);
+        for _ in 0..100 {
+            assert_eq!(a.next_u64(), b.next_u64());
+        }
+        // Sample mean of 1e5 normals: within 5 standard errors (5/√1e5 ≈ 0.016) of 0.
+        let mut r = Rng::new(7);
+        let m: f64 = (0..50_000)
+            .map(|_| {
+                let (x, y) = r.normal_pair();
+                x + y
+            })
+            .sum::<f64>()
+            / 1e5;
+        assert!(m.abs() < 0.016, "{m}");
+    }
+}

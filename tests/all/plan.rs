@@ -1,0 +1,206 @@
+//! The robust landing planner (src/plan.rs).
+
+use crate::common::paper;
+use landing::plan::{outcomes_at, plan, significantly_better, PlanSettings, Samples};
+use landing::problem::Uncertainty;
+use landing::stats::normal_cdf;
+use landing::window::{linspace, window, WindowSettings};
+use landing::{model::Touchdown, BalanceRule, Problem};
+
+fn settings(samples: usize) -> PlanSettings {
+    let mut s = PlanSettings::new(BalanceRule::Capture);
+    s.samples = samples;
+    s
+}
+
+fn count(v: &[bool]) -> usize {
+    v.iter().filter(|&&x| x).count()
+}
+
+/// On the paper data the planned target sticks at least as often as the
+/// baseline, and no point of a dense (θ0, Icm) grid evaluated on the same
+/// samples does significantly better (paired difference > 3 standard errors:
+/// with common random numbers that is the Monte Carlo resolution of "at
+/// least"; the largest grid count is printed beside the plan's).
+#[test]
+fn planned_target_beats_baseline_and_a_dense_grid() {
+    let s = settings(20_000);
+    let samples = Samples::new(s.seed, s.samples);
+    for name in ["paper-single", "paper-double"] {
+        let p = paper(name);
+        let h = p.dismount.angular_momentum_kg_m2_s;
+        let planned = plan(&p, &s);
+        let best = &planned.targets[0];
+        let base = planned.baseline.as_ref().expect("baseline");
+        assert!(
+            best.stick_probability >= base.stick_probability,
+            "{name}: plan below baseline"
+        );
+        let best_out = outcomes_at(&p, &s, &samples, best.theta0_rad, best.icm_kg_m2, h);
+        assert_eq!(
+            count(&best_out) as f64 / s.samples as f64,
+            best.stick_probability
+        );
+        let (ilo, ihi) = p.touchdown_icm_range();
+        let mut grid_max = 0;
+        for icm in linspace(ilo, ihi, 21) {
+            let td = Touchdown::new(&p, s.rule, icm, h / icm);
+            let w = window(&td, &WindowSettings::default());
+            let iv = w.widest().expect("a window at every Icm");
+            // 31 lean values over the window and 10 % beyond each edge.
+            let pad = 0.1 * iv.width_rad();
+            for theta0 in linspace(iv.theta0_min_rad - pad, iv.theta0_max_rad + pad, 31) {
+                let out = outcomes_at(&p, &s, &samples, theta0, icm, h);
+                grid_max = grid_max.max(count(&out));
+                assert!(
+                    !significantly_better(&out, &best_out),
+                    "{name}: grid point θ0 {theta0}, Icm {icm} sticks {} of {} against the plan's {}",
+                    count(&out), s.samples, count(&best_out)
+                );
+            }
+        }
+        eprintln!(
+            "{name}: plan {} of {}, best grid point {}",
+            count(&best_out),
+            s.samples,
+            grid_max
+        );
+    }
+}
+
+/// With only touchdown-timing uncertainty the stick probability at lean θ0
+/// is Φ((θmax−θ0)/(ω0σ)) − Φ((θmin−θ0)/(ω0σ)): largest at the window
+/// centre, where it is 2Φ(w/(2ω0σ)) − 1, and over Icm largest where w/ω0
+/// (the time in window) is, at Imax (Fig. 9). Monte Carlo accuracy: 4
+/// binomial standard errors.
+#[test]
+fn timing_only_optimum_is_the_window_centre_with_the_closed_form_probability() {
+    for name in ["paper-single", "paper-double"] {
+        let mut p = paper(name);
+        p.uncertainty = Uncertainty {
+            touchdown_timing_s: 0.005,
+            icm_kg_m2: 0.0,
+            angular_momentum_rel: 0.0,
+            vx0_m_s: 0.0,
+            vy0_m_s: 0.0,
+        };
+        let s = settings(100_000);
+        let planned = plan(&p, &s);
+        let t = &planned.targets[0];
+        let centre = 0.5 * (t.window_min_rad + t.window_max_rad);
+        // The linear model is exact here and the polish moves only on a
+        // significant improvement, so the optimum stays on the centre (to
+        // the window edges' 1e-12 rad).
+        approx::assert_abs_diff_eq!(t.theta0_rad, centre, epsilon = 1e-9);
+        approx::assert_abs_diff_eq!(t.icm_kg_m2, p.gymnast.inertia_max_kg_m2, epsilon = 1e-12);
+        let w = t.window_max_rad - t.window_min_rad;
+        let closed = 2.0 * normal_cdf(w / (2.0 * t.omega0_rad_s * 0.005)) - 1.0;
+        let se = (closed * (1.0 - closed) / s.samples as f64).sqrt();
+        assert!(
+            (t.stick_probability - closed).abs() < 4.0 * se,
+            "{name}: Monte Carlo {} vs closed form {closed} (se {se})",
+            t.stick_probability
+        );
+        // And the robust radius is the margin in timing standard deviations.
+        let k = t.margin_rad / (t.omega0_rad_s * 0.005);
+        approx::assert_relative_eq!(
+            t.robust_radius_sigma.expect("finite"),
+            k,
+            max_relative = 1e-6
+        );
+    }
+}
+
+/// The conic (linearised, sequential SOCP) robust radius against the
+/// radius sampled on the nonlinear model, within 1 % on the paper data and
+/// on random problems. The sampled radius is the first fall along 256
+/// random directions and the two design-point directions: agreement from
+/// below says the conic design point really lies on the nonlinear boundary,
+/// from above that no sampled direction falls inside the conic radius.
+#[test]
+fn conic_and_sampled_robust_radius_agree() {
+    let mut problems = vec![paper("paper-single"), paper("paper-double")];
+    // Random problems: the paper gymnast and dismounts scaled by seeded
+    // factors, with random uncertainty levels.
+    let mut rng = landing::stats::Rng::new(2024);
+    for k in 0..6 {
+        let mut p = paper(if k % 2 == 0 {
+            "paper-single"
+        } else {
+            "paper-double"
+        });
+        let mut f = |lo: f64, hi: f64| lo + (hi - lo) * rng.uniform();
+        p.gymnast.mass_kg *= f(0.8, 1.2);
+        p.gymnast.toe_m *= f(0.85, 1.15);
+        p.gymnast.heel_m *= f(0.8, 1.2);
+        p.dismount.vx0_m_s *= f(0.7, 1.3);
+        p.dismount.vy0_m_s *= f(0.85, 1.15);
+        p.dismount.angular_momentum_kg_m2_s *= f(0.9, 1.1);
+        p.uncertainty = Uncertainty {
+            touchdown_timing_s: f(0.001, 0.01),
+            icm_kg_m2: f(0.0, 0.6),
+            angular_momentum_rel: f(0.0, 0.05),
+            vx0_m_s: f(0.0, 0.2),
+            vy0_m_s: f(0.0, 0.2),
+        };
+        problems.push(p);
+    }
+    let mut worst: f64 = 0.0;
+    for p in &problems {
+        let planned = plan(p, &settings(2_000));
+        assert!(!planned.targets.is_empty());
+        for t in &planned.targets {
+            let (c, s) = (
+                t.robust_radius_sigma.expect("conic radius"),
+                t.robust_radius_sigma_sampled.expect("sampled radius"),
+            );
+            assert!(
+                (c - s).abs() <= 0.01 * c,
+                "{}: conic {c} vs sampled {s} at {t:?}",
+                p.name
+            );
+            worst = worst.max((c - s).abs() / c);
+        }
+    }
+    eprintln!("largest relative gap, conic vs sampled robust radius: {worst:.2e}");
+}
+
+/// When the gymnast may choose her angular momentum, ω0 is a free variable
+/// with H = Icm ω0 inside the range.
+#[test]
+fn angular_momentum_range_is_searched() {
+    let text = include_str!("../../problems/paper-double.toml").replace(
+        "angular_momentum_kg_m2_s = 123.67   # Table 2",
+        "angular_momentum_range_kg_m2_s = [110.0, 130.0]",
+    );
+    let p = Problem::from_toml_str(&text, "range.toml").expect("valid");
+    let planned = plan(&p, &settings(5_000));
+    for t in planned.targets.iter().chain(&planned.baseline) {
+        let h = t.icm_kg_m2 * t.omega0_rad_s;
+        approx::assert_relative_eq!(h, t.angular_momentum_kg_m2_s, max_relative = 1e-12);
+        assert!((110.0..=130.0).contains(&t.angular_momentum_kg_m2_s));
+    }
+    // Less rotation is easier to stick (paper, Discussion): the plan takes
+    // the smallest H and beats or equals the fixed-H double.
+    let best = &planned.targets[0];
+    assert!(
+        best.angular_momentum_kg_m2_s < 112.0,
+        "H = {}",
+        best.angular_momentum_kg_m2_s
+    );
+    let fixed = plan(&paper("paper-double"), &settings(5_000));
+    assert!(best.stick_probability > fixed.targets[0].stick_probability);
+}
+
+/// No balanceable landing at all is a result with no target. (A constructed
+/// case: travelling backward at 60 m/s leaves no balanceable lean in
+/// [−1.5, 1.5] rad at any of 201 ω0 values, checked with `landing window`.)
+#[test]
+fn no_balanceable_landing_gives_no_target() {
+    let text = include_str!("../../problems/paper-double.toml")
+        .replace("vx0_m_s = 2.44", "vx0_m_s = -60.0");
+    let p = Problem::from_toml_str(&text, "backward.toml").expect("valid");
+    let planned = plan(&p, &settings(1_000));
+    assert!(planned.targets.is_empty());
+    assert!(planned.baseline.is_none());
+}
