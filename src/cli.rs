@@ -7,7 +7,9 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, Context};
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use rayon::prelude::*;
 
+use landing::compare::{self, Strategy};
 use landing::model::Touchdown;
 use landing::output;
 use landing::plan::{self as planner, Objective, PlanSettings};
@@ -39,6 +41,74 @@ enum Command {
     Reproduce(ReproduceArgs),
     /// Recommended landing targets: the most robust touchdown (θ0, Icm, ω0).
     Plan(PlanArgs),
+    /// Compare dismount strategies (one problem each), ranked.
+    Compare(CompareArgs),
+    /// A browsable HTML report over many problem files.
+    Report(ReportArgs),
+}
+
+/// Planner settings shared by plan, compare and report.
+#[derive(Debug, Args)]
+pub struct PlannerFlags {
+    /// What to maximise.
+    #[arg(long, value_enum, default_value = "stick")]
+    objective: ObjectiveArg,
+    /// Monte Carlo samples, in [1, 10000000].
+    #[arg(long, default_value_t = 100_000, allow_hyphen_values = true)]
+    samples: usize,
+    /// Random seed: the same seed gives the same numbers.
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
+    seed: u64,
+    /// Balance rule (default: each problem's `model.balance_rule`).
+    #[arg(long, value_enum)]
+    rule: Option<Rule>,
+}
+
+impl PlannerFlags {
+    pub fn check(&self) -> Result<(), Failure> {
+        if self.samples == 0 || self.samples > 10_000_000 {
+            return Err(usage(anyhow!(
+                "flag --samples = {}: expected a count in [1, 10000000]",
+                self.samples
+            )));
+        }
+        Ok(())
+    }
+
+    pub fn settings(&self, problem: &Problem) -> PlanSettings {
+        let mut settings = PlanSettings::new(rule_of(problem, self.rule));
+        settings.objective = self.objective.into();
+        settings.samples = self.samples;
+        settings.seed = self.seed;
+        settings
+    }
+}
+
+#[derive(Debug, Args)]
+struct CompareArgs {
+    /// Problem files or built-in names, one per strategy.
+    #[arg(required = true)]
+    problems: Vec<String>,
+    #[command(flatten)]
+    planner: PlannerFlags,
+    /// Standard-output format (default: table).
+    #[arg(long, value_enum, default_value = "table")]
+    format: Format,
+    /// Also write compare.csv, compare.json and SVGs into this folder.
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+struct ReportArgs {
+    /// Problem files or folders of them (searched recursively for *.toml).
+    #[arg(required = true)]
+    inputs: Vec<PathBuf>,
+    #[command(flatten)]
+    planner: PlannerFlags,
+    /// Output folder.
+    #[arg(long)]
+    out: PathBuf,
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -68,20 +138,9 @@ impl From<ObjectiveArg> for Objective {
 struct PlanArgs {
     /// Problem files or built-in names (default: both built-in paper dismounts).
     problems: Vec<String>,
-    /// What to maximise.
-    #[arg(long, value_enum, default_value = "stick")]
-    objective: ObjectiveArg,
-    /// Monte Carlo samples, in [1, 10000000].
-    #[arg(long, default_value_t = 100_000, allow_hyphen_values = true)]
-    samples: usize,
-    /// Random seed: the same seed gives the same numbers.
-    #[arg(long, default_value_t = 1, allow_hyphen_values = true)]
-    seed: u64,
-    /// Balance rule (default: each problem's `model.balance_rule`).
-    #[arg(long, value_enum)]
-    rule: Option<Rule>,
-    /// Output format (default: table on a terminal or without --out; json
-    /// for a .json --out).
+    #[command(flatten)]
+    planner: PlannerFlags,
+    /// Output format (default: table, or json for a .json --out).
     #[arg(long, value_enum)]
     format: Option<Format>,
     /// Write to this file (atomically) instead of standard output.
@@ -182,7 +241,7 @@ impl Failure {
     }
 }
 
-fn usage(e: impl Into<anyhow::Error>) -> Failure {
+pub fn usage(e: impl Into<anyhow::Error>) -> Failure {
     Failure::Usage(e.into())
 }
 
@@ -192,6 +251,8 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Window(a) => window(a),
         Command::Reproduce(a) => reproduce(a),
         Command::Plan(a) => plan(a),
+        Command::Compare(a) => compare(a),
+        Command::Report(a) => crate::batch::run(&a.inputs, &a.planner, &a.out),
     }
 }
 
@@ -280,7 +341,7 @@ fn window(a: WindowArgs) -> Result<(), Failure> {
     }
 }
 
-fn write_file(path: &Path, text: &str) -> Result<(), Failure> {
+pub fn write_file(path: &Path, text: &str) -> Result<(), Failure> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         if !dir.is_dir() {
             return Err(usage(anyhow!(
@@ -320,12 +381,7 @@ fn reproduce(a: ReproduceArgs) -> Result<(), Failure> {
 }
 
 fn plan(a: PlanArgs) -> Result<(), Failure> {
-    if a.samples == 0 || a.samples > 10_000_000 {
-        return Err(usage(anyhow!(
-            "flag --samples = {}: expected a count in [1, 10000000]",
-            a.samples
-        )));
-    }
+    a.planner.check()?;
     let specs = if a.problems.is_empty() {
         vec!["paper-single".to_string(), "paper-double".to_string()]
     } else {
@@ -350,13 +406,7 @@ fn plan(a: PlanArgs) -> Result<(), Failure> {
     };
     let plans: Vec<_> = problems
         .iter()
-        .map(|p| {
-            let mut settings = PlanSettings::new(rule_of(p, a.rule));
-            settings.objective = a.objective.into();
-            settings.samples = a.samples;
-            settings.seed = a.seed;
-            planner::plan(p, &settings)
-        })
+        .map(|p| planner::plan(p, &a.planner.settings(p)))
         .collect();
     let text = match format {
         Format::Json if plans.len() == 1 => output::json(&plans[0]),
@@ -375,4 +425,44 @@ fn plan(a: PlanArgs) -> Result<(), Failure> {
             Ok(())
         }
     }
+}
+
+fn compare(a: CompareArgs) -> Result<(), Failure> {
+    a.planner.check()?;
+    let problems = a
+        .problems
+        .iter()
+        .map(|s| load(s))
+        .collect::<Result<Vec<_>, _>>()?;
+    if let Some(dir) = &a.out {
+        ensure_dir(dir)?;
+    }
+    let strategies: Vec<Strategy> = problems
+        .par_iter()
+        .map(|p| Strategy::compute(p, &a.planner.settings(p)))
+        .collect();
+    let text = match a.format {
+        Format::Table => compare::table(&strategies),
+        Format::Csv => compare::csv(&strategies),
+        Format::Json => compare::json(&strategies),
+    };
+    if let Some(dir) = &a.out {
+        let mut files = vec![
+            ("compare.csv".to_string(), compare::csv(&strategies)),
+            ("compare.json".to_string(), compare::json(&strategies)),
+        ];
+        files.extend(compare::svgs(&strategies).map_err(|e| Failure::Runtime(e.into()))?);
+        for (name, body) in &files {
+            write_file(&dir.join(name), body)?;
+        }
+    }
+    print!("{text}");
+    Ok(())
+}
+
+/// Create `dir` (and parents) or fail as bad usage naming `--out`.
+pub fn ensure_dir(dir: &Path) -> Result<(), Failure> {
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("flag --out = {}: cannot create the folder", dir.display()))
+        .map_err(usage)
 }

@@ -8,6 +8,9 @@
 //! conventions and corrected equations are those of the project's MODEL.md.
 
 pub mod balance;
+pub mod charts;
+pub mod compare;
+pub mod html;
 pub mod impact;
 pub mod model;
 pub mod output;

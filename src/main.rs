@@ -1,5 +1,6 @@
 //! `landing`: see `landing --help` and README.md.
 
+mod batch;
 mod cli;
 
 use std::process::ExitCode;

@@ -216,7 +216,16 @@ struct Perturbed<'p> {
     window: WindowSettings,
 }
 
-impl Perturbed<'_> {
+impl<'p> Perturbed<'p> {
+    fn new(problem: &'p Problem, settings: &PlanSettings) -> Self {
+        Perturbed {
+            problem,
+            rule: settings.rule,
+            sigma: problem.uncertainty.sigmas(),
+            window: settings.window,
+        }
+    }
+
     /// Touchdown and `θ0'` after the perturbation `u` of `c`.
     fn apply(&self, c: Choice, u: &[f64; 5]) -> (Touchdown, f64) {
         let g = &self.problem.gymnast;
@@ -782,8 +791,9 @@ impl Perturbed<'_> {
     }
 }
 
-/// The value of `objective` for a target (larger is better).
-fn score(objective: Objective, t: &Target) -> (f64, f64) {
+/// The value of `objective` for a target, then its tie-breaker (larger is
+/// better).
+pub fn score(objective: Objective, t: &Target) -> (f64, f64) {
     let radius = t.robust_radius_sigma.unwrap_or(f64::INFINITY);
     match objective {
         Objective::StickProbability => (t.stick_probability, radius),
@@ -795,12 +805,7 @@ fn score(objective: Objective, t: &Target) -> (f64, f64) {
 
 /// Plan one problem.
 pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
-    let model = Perturbed {
-        problem,
-        rule: settings.rule,
-        sigma: problem.uncertainty.sigmas(),
-        window: settings.window,
-    };
+    let model = Perturbed::new(problem, settings);
     let samples = Samples::new(settings.seed, settings.samples);
 
     // Each single objective's optimum by the linear model.
@@ -924,12 +929,7 @@ pub fn outcomes_at(
     icm_kg_m2: f64,
     angular_momentum_kg_m2_s: f64,
 ) -> Vec<bool> {
-    let model = Perturbed {
-        problem,
-        rule: settings.rule,
-        sigma: problem.uncertainty.sigmas(),
-        window: settings.window,
-    };
+    let model = Perturbed::new(problem, settings);
     model.outcomes(
         Choice {
             theta0: theta0_rad,
@@ -938,4 +938,38 @@ pub fn outcomes_at(
         },
         samples,
     )
+}
+
+/// One point of a stick-probability-against-`Icm` curve.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StickPoint {
+    pub icm_kg_m2: f64,
+    pub omega0_rad_s: f64,
+    /// The best lean at this `Icm` by the linear model.
+    pub theta0_rad: f64,
+    /// Monte Carlo, on the plan's samples.
+    pub stick_probability: f64,
+}
+
+/// Stick probability against `Icm` over the problem's touchdown range, at
+/// the baseline's `H`, each at its best lean (`n` points).
+pub fn stick_curve(problem: &Problem, settings: &PlanSettings, n: usize) -> Vec<StickPoint> {
+    let model = Perturbed::new(problem, settings);
+    let samples = Samples::new(settings.seed, settings.samples);
+    let (ilo, ihi) = problem.touchdown_icm_range();
+    let (h, _) = problem.angular_momentum_range();
+    window::linspace(ilo, ihi, if ihi > ilo { n } else { 1 })
+        .into_iter()
+        .filter_map(|icm| {
+            let (theta0, _) = model.best_at(Objective::StickProbability, icm, h)?;
+            let c = Choice { theta0, icm, h };
+            let k = model.outcomes(c, &samples).iter().filter(|&&s| s).count();
+            Some(StickPoint {
+                icm_kg_m2: icm,
+                omega0_rad_s: h / icm,
+                theta0_rad: theta0,
+                stick_probability: k as f64 / samples.len().max(1) as f64,
+            })
+        })
+        .collect()
 }

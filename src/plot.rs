@@ -21,6 +21,8 @@ pub enum Style {
     Points,
     /// A filled polygon (the points go round its outline).
     Fill,
+    /// Separate segments between consecutive pairs of points (error bars).
+    Segments,
 }
 
 /// One series of a chart.
@@ -147,36 +149,58 @@ fn draw(chart: &Chart, area: &DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), 
     for s in order {
         let c = colour(s.colour);
         let pts = s.points.clone();
+        let labelled = !s.label.is_empty();
         match s.style {
             Style::Fill => {
-                ctx.draw_series(std::iter::once(Polygon::new(pts, c.mix(0.18).filled())))
-                    .map_err(strip)?
-                    .label(&s.label)
-                    .legend(move |(x, y)| {
+                let a = ctx
+                    .draw_series(std::iter::once(Polygon::new(pts, c.mix(0.18).filled())))
+                    .map_err(strip)?;
+                if labelled {
+                    a.label(&s.label).legend(move |(x, y)| {
                         Rectangle::new([(x, y - 5), (x + 20, y + 5)], c.mix(0.3).filled())
                     });
+                }
             }
             Style::Line => {
-                ctx.draw_series(LineSeries::new(pts, c.stroke_width(2)))
-                    .map_err(strip)?
-                    .label(&s.label)
-                    .legend(move |(x, y)| {
+                let a = ctx
+                    .draw_series(LineSeries::new(pts, c.stroke_width(2)))
+                    .map_err(strip)?;
+                if labelled {
+                    a.label(&s.label).legend(move |(x, y)| {
                         PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
                     });
+                }
             }
             Style::Dashed => {
-                ctx.draw_series(DashedLineSeries::new(pts, 6, 4, c.stroke_width(1)))
-                    .map_err(strip)?
-                    .label(&s.label)
-                    .legend(move |(x, y)| {
+                let a = ctx
+                    .draw_series(DashedLineSeries::new(pts, 6, 4, c.stroke_width(1)))
+                    .map_err(strip)?;
+                if labelled {
+                    a.label(&s.label).legend(move |(x, y)| {
                         PathElement::new(vec![(x, y), (x + 8, y)], c.stroke_width(1))
                     });
+                }
             }
             Style::Points => {
-                ctx.draw_series(pts.into_iter().map(|p| Circle::new(p, 3, c.filled())))
-                    .map_err(strip)?
-                    .label(&s.label)
-                    .legend(move |(x, y)| Circle::new((x + 10, y), 3, c.filled()));
+                let a = ctx
+                    .draw_series(pts.into_iter().map(|p| Circle::new(p, 4, c.filled())))
+                    .map_err(strip)?;
+                if labelled {
+                    a.label(&s.label)
+                        .legend(move |(x, y)| Circle::new((x + 10, y), 4, c.filled()));
+                }
+            }
+            Style::Segments => {
+                let segments: Vec<PathElement<(f64, f64)>> = pts
+                    .chunks_exact(2)
+                    .map(|p| PathElement::new(vec![p[0], p[1]], c.stroke_width(2)))
+                    .collect();
+                let a = ctx.draw_series(segments).map_err(strip)?;
+                if labelled {
+                    a.label(&s.label).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+                    });
+                }
             }
         }
     }

@@ -7,6 +7,7 @@ use std::fmt::Write as _;
 use serde::Serialize;
 
 use crate::balance::BalanceRule;
+use crate::charts;
 use crate::model::{Evaluation, Touchdown};
 use crate::output;
 use crate::plot::{self, Chart, Corner, PlotError, Series, Style};
@@ -470,71 +471,25 @@ pub fn figures(r: &Reproduction) -> Vec<(String, Result<String, PlotError>)> {
     let mut figs = Vec::new();
 
     // Fig. 4: bands of landing windows and static windows in (θ0, ω0).
-    let mut s4 = Vec::new();
-    for (k, d) in ds.iter().enumerate() {
-        let lo: Vec<(f64, f64)> = d
-            .forward
-            .iter()
-            .map(|e| (e.theta0_rad, e.omega0_rad_s))
-            .collect();
-        let hi: Vec<(f64, f64)> = d
-            .backward
-            .iter()
-            .map(|e| (e.theta0_rad, e.omega0_rad_s))
-            .collect();
-        let mut outline = lo.clone();
-        outline.extend(hi.iter().rev());
-        s4.push(line(
-            format!("{} dynamic balance landing region", d.label),
-            outline,
-            k,
-            Style::Fill,
-        ));
-        s4.push(line(
-            format!("{} θ0_min (fall forward)", d.label),
-            lo,
-            k,
-            Style::Line,
-        ));
-        s4.push(line(
-            format!("{} θ0_max (fall backward)", d.label),
-            hi,
-            k,
-            Style::Line,
-        ));
-        let smin = d
-            .windows
-            .iter()
-            .map(|w| (w.theta_f_min_rad, w.omega0_rad_s))
-            .collect();
-        let smax = d
-            .windows
-            .iter()
-            .map(|w| (w.theta_f_max_rad, w.omega0_rad_s))
-            .collect();
-        s4.push(line(
-            format!("{} static window θf_min", d.label),
-            smin,
-            k,
-            Style::Dashed,
-        ));
-        s4.push(line(
-            format!("{} static window θf_max", d.label),
-            smax,
-            k,
-            Style::Dashed,
-        ));
-    }
+    let s4 = ds
+        .iter()
+        .enumerate()
+        .flat_map(|(k, d)| {
+            let mut s = charts::band_series(d.label, k, &d.windows, true);
+            s.extend(charts::static_series(d.label, k, &d.windows));
+            s
+        })
+        .collect();
     figs.push((
         "fig4.svg",
         vec![Chart {
-            title: format!("Fig. 4 — landing windows ({} rule)", r.rule.as_str()),
-            x_label: "θ0 (rad)".into(),
-            y_label: "ω0 (rad/s)".into(),
             x_range: Some((-0.4, 0.1)),
             y_range: Some((5.0, 20.0)),
-            series: s4,
             legend: Corner::LowerLeft,
+            ..charts::band_chart(
+                &format!("Fig. 4 — landing windows ({} rule)", r.rule.as_str()),
+                s4,
+            )
         }],
     ));
 

@@ -222,7 +222,18 @@ pub fn band(
     n: usize,
     settings: &WindowSettings,
 ) -> Vec<Window> {
-    let (lo, hi) = problem.omega0_range();
+    band_over(problem, rule, problem.omega0_range(), n, settings)
+}
+
+/// The band over `ω0` in `[lo, hi]` (for instance a strategy's touchdown
+/// range), with `Icm = H/ω0`.
+pub fn band_over(
+    problem: &Problem,
+    rule: BalanceRule,
+    (lo, hi): (f64, f64),
+    n: usize,
+    settings: &WindowSettings,
+) -> Vec<Window> {
     linspace(lo, hi, n)
         .into_iter()
         .map(|w0| window(&Touchdown::from_omega0(problem, rule, w0), settings))

@@ -2,6 +2,7 @@
 //! of the model or the command line.
 
 mod balance;
+mod batch;
 mod cli;
 mod common;
 mod impact;

@@ -1,0 +1,425 @@
+//! The batch report's content: one HTML page per problem, an index with a
+//! sortable summary table, and the summary as CSV and JSON. Pages open from
+//! disk: SVG inline, no external scripts, styles or fonts. Building them does
+//! no I/O; the command line writes them.
+
+use std::fmt::Write as _;
+
+use serde::Serialize;
+
+use crate::charts;
+use crate::output::num;
+use crate::plan::{self, Plan, PlanSettings, Target};
+use crate::plot::{self, PlotError};
+use crate::problem::Problem;
+use crate::window::{self, Window};
+
+/// `ω0` values in a page's band.
+pub const BAND_STEPS: usize = 41;
+
+/// One problem's computed report.
+#[derive(Debug, Clone)]
+pub struct ProblemReport {
+    pub problem: Problem,
+    /// The file as read.
+    pub input_text: String,
+    pub plan: Plan,
+    pub windows: Vec<Window>,
+}
+
+impl ProblemReport {
+    pub fn compute(problem: Problem, input_text: String, settings: &PlanSettings) -> Self {
+        let (ilo, ihi) = problem.touchdown_icm_range();
+        let h = problem.dismount.angular_momentum_kg_m2_s;
+        let windows = window::band_over(
+            &problem,
+            settings.rule,
+            (h / ihi, h / ilo),
+            BAND_STEPS,
+            &settings.window,
+        );
+        let plan = plan::plan(&problem, settings);
+        ProblemReport {
+            problem,
+            input_text,
+            plan,
+            windows,
+        }
+    }
+}
+
+/// One input of the report: where it came from, its page, and what came of it.
+#[derive(Debug, Clone)]
+pub struct Entry {
+    /// The input path as given (or found).
+    pub input: String,
+    /// Its page's file name in the report folder.
+    pub page: String,
+    /// The report, or the error that stopped it.
+    pub outcome: Result<Box<ProblemReport>, String>,
+}
+
+/// `&`, `<`, `>`, `"` escaped for HTML text and attributes.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+const STYLE: &str = "body{font-family:sans-serif;margin:2em;max-width:1200px;color:#222}\
+table{border-collapse:collapse;margin:1em 0}th,td{border:1px solid #bbb;padding:4px 8px;text-align:right}\
+th{background:#eef;cursor:pointer}td.l,th.l{text-align:left}tr.err td{background:#fee}\
+pre{background:#f6f6f6;padding:1em;overflow:auto}.fig svg{max-width:100%;height:auto}";
+
+fn head(title: &str) -> String {
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{}</title><style>{STYLE}</style></head><body>\n",
+        escape(title)
+    )
+}
+
+/// A problem's page (or its error page).
+pub fn page(entry: &Entry) -> Result<String, PlotError> {
+    let r = match &entry.outcome {
+        Ok(r) => r,
+        Err(e) => {
+            return Ok(format!(
+                "{}<p><a href=\"index.html\">← all problems</a></p><h1>Error: {}</h1><p>This problem could not be computed:</p><pre>{}</pre></body></html>\n",
+                head(&entry.input),
+                escape(&entry.input),
+                escape(e)
+            ))
+        }
+    };
+    let plan = &r.plan;
+    let mut s = head(&plan.problem);
+    let _ = writeln!(s, "<p><a href=\"index.html\">← all problems</a></p>");
+    let _ = writeln!(s, "<h1>{}</h1>", escape(&plan.problem));
+    let _ = writeln!(
+        s,
+        "<p>From <code>{}</code>. Objective {}, {} Monte Carlo samples, seed {}, balance rule {}.</p>",
+        escape(&entry.input),
+        plan.objective.as_str().replace('_', " "),
+        plan.samples,
+        plan.seed,
+        plan.rule.as_str()
+    );
+    match plan.targets.first() {
+        Some(best) => {
+            let lean = if best.theta0_rad < 0.0 {
+                "forward"
+            } else {
+                "backward"
+            };
+            let _ = writeln!(
+                s,
+                "<p><b>Recommended:</b> touch down leaning {:.1}° {lean}, body at Icm {:.2} kg m², rotating at {:.2} rad/s; \
+                 you may be {:.1} ms early or late; with the uncertainty below the landing sticks {:.1} % of the time \
+                 (95 % interval {:.1}–{:.1} %).</p>",
+                best.theta0_deg.abs(),
+                best.icm_kg_m2,
+                best.omega0_rad_s,
+                1e3 * best.timing_tolerance_s,
+                100.0 * best.stick_probability,
+                100.0 * best.stick_probability_ci95[0],
+                100.0 * best.stick_probability_ci95[1]
+            );
+        }
+        None => {
+            let _ = writeln!(s, "<p><b>No target:</b> no balanceable landing exists for this gymnast and dismount.</p>");
+        }
+    }
+
+    // Figures: the band with the targets (Fig. 4), width and time (Figs. 8–9).
+    let cap = charts::cap_height(&[&r.windows]);
+    let mut band = charts::band_series("landing band", 0, &r.windows, false);
+    band.extend(charts::static_series("", 0, &r.windows));
+    let targets: Vec<&Target> = plan.targets.iter().take(1).collect();
+    band.extend(charts::target_series("recommended", 1, &targets, cap));
+    if let Some(b) = &plan.baseline {
+        band.extend(charts::target_series("baseline", 2, &[b], cap));
+    }
+    let fig4 = plot::svg(
+        &[charts::band_chart("Landing band (Fig. 4)", band)],
+        (900, 560),
+    )?;
+    let bands = [("width", r.windows.as_slice())];
+    let fig8 = plot::svg(
+        &[charts::against_omega0(
+            "Window width (Fig. 8)",
+            "θ0_max − θ0_min (rad)",
+            &bands,
+            Window::width_rad,
+        )],
+        (560, 400),
+    )?;
+    let bands = [("time in window", r.windows.as_slice())];
+    let fig9 = plot::svg(
+        &[charts::against_omega0(
+            "Time in window (Fig. 9)",
+            "time (s)",
+            &bands,
+            Window::time_in_window_s,
+        )],
+        (560, 400),
+    )?;
+    let _ = writeln!(
+        s,
+        "<div class=\"fig\">{fig4}</div><div class=\"fig\">{fig8}{fig9}</div>"
+    );
+
+    let _ = writeln!(s, "<h2>Targets</h2>");
+    targets_table(&mut s, plan);
+    let _ = writeln!(
+        s,
+        "<h2>Pareto front: margin against time in window over Icm</h2>"
+    );
+    let _ = writeln!(
+        s,
+        "<table><thead><tr><th>Icm kg m²</th><th>ω0 rad/s</th><th>θ0 °</th><th>margin °</th><th>time in window ms</th></tr></thead><tbody>"
+    );
+    for p in &plan.pareto {
+        let _ = writeln!(
+            s,
+            "<tr><td>{:.3}</td><td>{:.3}</td><td>{:.2}</td><td>{:.3}</td><td>{:.3}</td></tr>",
+            p.icm_kg_m2,
+            p.omega0_rad_s,
+            p.theta0_rad.to_degrees(),
+            p.margin_rad.to_degrees(),
+            1e3 * p.time_in_window_s
+        );
+    }
+    let _ = writeln!(s, "</tbody></table>");
+    let u = &plan.uncertainty;
+    let _ = writeln!(
+        s,
+        "<h2>Inputs</h2><p>Uncertainty (1 sd): touchdown timing {} s, Icm {} kg m², angular momentum {} (relative), vx0 {} m/s, vy0 {} m/s.</p><pre>{}</pre>",
+        u.touchdown_timing_s,
+        u.icm_kg_m2,
+        u.angular_momentum_rel,
+        u.vx0_m_s,
+        u.vy0_m_s,
+        escape(&r.input_text)
+    );
+    let _ = writeln!(s, "</body></html>");
+    Ok(s)
+}
+
+fn targets_table(s: &mut String, plan: &Plan) {
+    let _ = writeln!(
+        s,
+        "<table><thead><tr><th>rank</th><th class=\"l\">optimises</th><th>θ0 °</th><th>Icm kg m²</th><th>ω0 rad/s</th>\
+         <th>window °</th><th>margin °</th><th>± timing ms</th><th>time in window ms</th><th>robust σ</th>\
+         <th>robust σ sampled</th><th>stick %</th><th>95 % interval</th></tr></thead><tbody>"
+    );
+    let opt = |x: Option<f64>| x.map_or("∞".to_string(), |v| format!("{v:.3}"));
+    for (label, t) in plan
+        .targets
+        .iter()
+        .map(|t| (t.rank.to_string(), t))
+        .chain(plan.baseline.iter().map(|b| ("baseline".to_string(), b)))
+    {
+        let _ = writeln!(
+            s,
+            "<tr><td>{label}</td><td class=\"l\">{}</td><td>{:.2}</td><td>{:.3}</td><td>{:.3}</td><td>{:+.2} … {:+.2}</td>\
+             <td>{:.2}</td><td>{:.2}</td><td>{:.2}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{:.2}–{:.2}</td></tr>",
+            t.optimises.map_or("(paper's conclusion)", |o| o.as_str()),
+            t.theta0_deg,
+            t.icm_kg_m2,
+            t.omega0_rad_s,
+            t.window_min_rad.to_degrees(),
+            t.window_max_rad.to_degrees(),
+            t.margin_rad.to_degrees(),
+            1e3 * t.timing_tolerance_s,
+            1e3 * t.time_in_window_s,
+            opt(t.robust_radius_sigma),
+            opt(t.robust_radius_sigma_sampled),
+            100.0 * t.stick_probability,
+            100.0 * t.stick_probability_ci95[0],
+            100.0 * t.stick_probability_ci95[1]
+        );
+    }
+    let _ = writeln!(s, "</tbody></table>");
+}
+
+/// One row of the summary (CSV, JSON and the index table).
+#[derive(Debug, Clone, Serialize)]
+pub struct SummaryRow {
+    pub input: String,
+    pub page: String,
+    /// "ok", "no target" or "error".
+    pub status: String,
+    pub error: Option<String>,
+    pub name: Option<String>,
+    pub theta0_rad: Option<f64>,
+    pub theta0_deg: Option<f64>,
+    pub icm_kg_m2: Option<f64>,
+    pub omega0_rad_s: Option<f64>,
+    pub margin_rad: Option<f64>,
+    pub timing_tolerance_s: Option<f64>,
+    pub time_in_window_s: Option<f64>,
+    pub robust_radius_sigma: Option<f64>,
+    pub stick_probability: Option<f64>,
+    pub baseline_stick_probability: Option<f64>,
+}
+
+pub fn summary(entries: &[Entry]) -> Vec<SummaryRow> {
+    entries
+        .iter()
+        .map(|e| {
+            let (status, error, r) = match &e.outcome {
+                Ok(r) if r.plan.targets.is_empty() => ("no target", None, Some(r)),
+                Ok(r) => ("ok", None, Some(r)),
+                Err(msg) => ("error", Some(msg.clone()), None),
+            };
+            let t = r.and_then(|r| r.plan.targets.first());
+            let f = |g: fn(&Target) -> f64| t.map(g);
+            SummaryRow {
+                input: e.input.clone(),
+                page: e.page.clone(),
+                status: status.to_string(),
+                error,
+                name: r.map(|r| r.plan.problem.clone()),
+                theta0_rad: f(|t| t.theta0_rad),
+                theta0_deg: f(|t| t.theta0_deg),
+                icm_kg_m2: f(|t| t.icm_kg_m2),
+                omega0_rad_s: f(|t| t.omega0_rad_s),
+                margin_rad: f(|t| t.margin_rad),
+                timing_tolerance_s: f(|t| t.timing_tolerance_s),
+                time_in_window_s: f(|t| t.time_in_window_s),
+                robust_radius_sigma: t.and_then(|t| t.robust_radius_sigma),
+                stick_probability: f(|t| t.stick_probability),
+                baseline_stick_probability: r
+                    .and_then(|r| r.plan.baseline.as_ref())
+                    .map(|b| b.stick_probability),
+            }
+        })
+        .collect()
+}
+
+pub fn summary_csv(rows: &[SummaryRow]) -> String {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let _ = w.write_record([
+        "input",
+        "page",
+        "status",
+        "error",
+        "name",
+        "theta0_rad",
+        "theta0_deg",
+        "icm_kg_m2",
+        "omega0_rad_s",
+        "margin_rad",
+        "timing_tolerance_s",
+        "time_in_window_s",
+        "robust_radius_sigma",
+        "stick_probability",
+        "baseline_stick_probability",
+    ]);
+    let o = |x: Option<f64>| x.map(num).unwrap_or_default();
+    for r in rows {
+        let _ = w.write_record([
+            r.input.clone(),
+            r.page.clone(),
+            r.status.clone(),
+            r.error.clone().unwrap_or_default(),
+            r.name.clone().unwrap_or_default(),
+            o(r.theta0_rad),
+            o(r.theta0_deg),
+            o(r.icm_kg_m2),
+            o(r.omega0_rad_s),
+            o(r.margin_rad),
+            o(r.timing_tolerance_s),
+            o(r.time_in_window_s),
+            o(r.robust_radius_sigma),
+            o(r.stick_probability),
+            o(r.baseline_stick_probability),
+        ]);
+    }
+    String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
+}
+
+pub fn summary_json(rows: &[SummaryRow]) -> String {
+    crate::output::json(&rows)
+}
+
+/// Sorts the summary table by the clicked column (numbers numerically).
+const SORT_SCRIPT: &str = "<script>\n\
+document.querySelectorAll('#summary th').forEach(function (th, i) {\n\
+  th.addEventListener('click', function () {\n\
+    var body = document.querySelector('#summary tbody');\n\
+    var rows = Array.prototype.slice.call(body.rows);\n\
+    var asc = th.getAttribute('data-asc') !== '1';\n\
+    th.setAttribute('data-asc', asc ? '1' : '0');\n\
+    rows.sort(function (a, b) {\n\
+      var x = a.cells[i].getAttribute('data-v'), y = b.cells[i].getAttribute('data-v');\n\
+      var nx = parseFloat(x), ny = parseFloat(y);\n\
+      var c = (isNaN(nx) || isNaN(ny)) ? x.localeCompare(y) : nx - ny;\n\
+      return asc ? c : -c;\n\
+    });\n\
+    rows.forEach(function (r) { body.appendChild(r); });\n\
+  });\n\
+});\n\
+</script>\n";
+
+/// `index.html`: every problem in a sortable table linking to its page.
+pub fn index(rows: &[SummaryRow]) -> String {
+    let failed = rows.iter().filter(|r| r.status == "error").count();
+    let mut s = head("Landing report");
+    let _ = writeln!(
+        s,
+        "<h1>Landing report</h1><p>{} problems, {} failed. Click a column heading to sort.</p>",
+        rows.len(),
+        failed
+    );
+    let _ = writeln!(
+        s,
+        "<table id=\"summary\"><thead><tr><th class=\"l\">problem</th><th class=\"l\">status</th><th>θ0 °</th>\
+         <th>Icm kg m²</th><th>ω0 rad/s</th><th>margin °</th><th>± timing ms</th><th>time in window ms</th>\
+         <th>robust σ</th><th>stick %</th><th>baseline %</th></tr></thead><tbody>"
+    );
+    let cell = |x: Option<f64>, scale: f64, digits: usize| match x {
+        Some(v) => format!("<td data-v=\"{}\">{:.*}</td>", num(v), digits, scale * v),
+        None => "<td data-v=\"\"></td>".to_string(),
+    };
+    for r in rows {
+        let label = r.name.clone().unwrap_or_else(|| r.input.clone());
+        let class = if r.status == "error" {
+            " class=\"err\""
+        } else {
+            ""
+        };
+        let status = match &r.error {
+            Some(e) => format!("error: {}", escape(e)),
+            None => r.status.clone(),
+        };
+        let _ = writeln!(
+            s,
+            "<tr{class}><td class=\"l\" data-v=\"{}\"><a href=\"{}\">{}</a></td><td class=\"l\" data-v=\"{}\">{}</td>{}{}{}{}{}{}{}{}{}</tr>",
+            escape(&label),
+            escape(&r.page),
+            escape(&label),
+            escape(&r.status),
+            status,
+            cell(r.theta0_rad, 180.0 / std::f64::consts::PI, 2),
+            cell(r.icm_kg_m2, 1.0, 3),
+            cell(r.omega0_rad_s, 1.0, 3),
+            cell(r.margin_rad, 180.0 / std::f64::consts::PI, 2),
+            cell(r.timing_tolerance_s, 1e3, 2),
+            cell(r.time_in_window_s, 1e3, 2),
+            cell(r.robust_radius_sigma, 1.0, 3),
+            cell(r.stick_probability, 100.0, 2),
+            cell(r.baseline_stick_probability, 100.0, 2),
+        );
+    }
+    let _ = writeln!(s, "</tbody></table>\n{SORT_SCRIPT}</body></html>");
+    s
+}

@@ -1,0 +1,390 @@
+//! `landing compare` and `landing report`.
+
+use std::path::{Path, PathBuf};
+use std::process::Command as Process;
+
+use assert_cmd::Command;
+
+fn landing() -> Command {
+    Command::cargo_bin("landing").expect("binary built")
+}
+
+const DOUBLE: &str = include_str!("../../problems/paper-double.toml");
+const SINGLE: &str = include_str!("../../problems/paper-single.toml");
+
+fn json_of(args: &[&str]) -> serde_json::Value {
+    let out = landing()
+        .args(args)
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    serde_json::from_slice(&out).expect("JSON")
+}
+
+/// compare ranks the single above the double (Fig. 9: longer in window) and
+/// its rows are exactly what `plan` reports for each problem alone.
+#[test]
+fn compare_ranks_paper_dismounts_and_agrees_with_plan() {
+    let flags = ["--samples", "5000", "--seed", "4"];
+    let mut args = vec![
+        "compare",
+        "paper-single",
+        "paper-double",
+        "--format",
+        "json",
+    ];
+    args.extend(flags);
+    let cmp = json_of(&args);
+    let rows = cmp["strategies"].as_array().expect("strategies");
+    assert_eq!(rows.len(), 2);
+    assert_eq!(rows[0]["problem"], "paper-single");
+    assert_eq!(rows[0]["rank"], 1);
+    assert_eq!(rows[1]["rank"], 2);
+    for (row, name) in rows.iter().zip(["paper-single", "paper-double"]) {
+        let mut a = vec!["plan", name, "--format", "json"];
+        a.extend(flags);
+        let plan = json_of(&a);
+        assert_eq!(
+            row["target"], plan["targets"][0],
+            "{name}: target differs from plan"
+        );
+        assert_eq!(
+            row["baseline"], plan["baseline"],
+            "{name}: baseline differs from plan"
+        );
+    }
+}
+
+#[test]
+fn compare_writes_csv_json_and_svgs() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/strategies");
+    landing()
+        .args(["compare", "--samples", "2000", "--out"])
+        .arg(dir.path())
+        .args(
+            [
+                "double-layout.toml",
+                "double-piked.toml",
+                "double-tucked.toml",
+            ]
+            .map(|f| root.join(f)),
+        )
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("Layout"));
+    let mut rdr = csv::Reader::from_path(dir.path().join("compare.csv")).expect("csv");
+    let rows: Vec<csv::StringRecord> = rdr.records().map(|r| r.expect("row")).collect();
+    assert_eq!(rows.len(), 3);
+    // Each strategy's target stays inside its [strategy] Icm range.
+    let ranges = [(11.5, 13.05), (8.5, 11.5), (6.63, 8.5)];
+    for (row, (lo, hi)) in rows.iter().zip(ranges) {
+        let icm: f64 = row[6].parse().expect("icm");
+        assert!(
+            icm >= lo - 1e-12 && icm <= hi + 1e-12,
+            "{icm} outside [{lo}, {hi}]"
+        );
+    }
+    for svg in ["compare-bands.svg", "compare-stick.svg"] {
+        let text = std::fs::read_to_string(dir.path().join(svg)).expect("svg");
+        assert!(text.starts_with("<svg") && text.contains("Layout"), "{svg}");
+    }
+}
+
+/// A folder with the paper problems, a broken file and an unknown-key file.
+fn report_inputs(dir: &Path) -> PathBuf {
+    let inputs = dir.join("inputs");
+    std::fs::create_dir_all(inputs.join("nested")).expect("mkdir");
+    std::fs::write(inputs.join("paper-single.toml"), SINGLE).expect("write");
+    std::fs::write(inputs.join("nested/paper-double.toml"), DOUBLE).expect("write");
+    std::fs::write(inputs.join("broken.toml"), "name = \"half a file\nmass =").expect("write");
+    std::fs::write(
+        inputs.join("unknown.toml"),
+        DOUBLE.replace("toe_m = 0.19", "toe_m = 0.19\nshoe_size = 38"),
+    )
+    .expect("write");
+    std::fs::write(inputs.join("notes.txt"), "not a problem").expect("write");
+    inputs
+}
+
+fn run_report(inputs: &Path, out: &Path) -> assert_cmd::assert::Assert {
+    landing()
+        .args(["report", "--samples", "3000"])
+        .arg(inputs)
+        .arg("--out")
+        .arg(out)
+        .assert()
+}
+
+#[test]
+fn report_isolates_bad_files_and_writes_every_page() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let inputs = report_inputs(dir.path());
+    let out = dir.path().join("report");
+    run_report(&inputs, &out).code(1);
+    let mut rdr = csv::Reader::from_path(out.join("summary.csv")).expect("summary.csv parses");
+    let header = rdr.headers().expect("header").clone();
+    let col = |name: &str| header.iter().position(|h| h == name).expect(name);
+    let rows: Vec<csv::StringRecord> = rdr.records().map(|r| r.expect("row")).collect();
+    assert_eq!(rows.len(), 4, "the .txt file is not a problem");
+    for row in &rows {
+        let input = &row[col("input")];
+        let page = std::fs::read_to_string(out.join(&row[col("page")])).expect("page exists");
+        if input.ends_with("broken.toml") || input.ends_with("unknown.toml") {
+            assert_eq!(&row[col("status")], "error", "{input}");
+            assert!(page.contains("Error"), "{input}: error page");
+        } else {
+            assert_eq!(&row[col("status")], "ok", "{input}");
+            assert!(
+                page.contains("Recommended:") && page.contains("<svg"),
+                "{input}: page"
+            );
+        }
+    }
+    let unknown = rows
+        .iter()
+        .find(|r| r[col("input")].ends_with("unknown.toml"))
+        .expect("row");
+    assert!(unknown[col("error")].contains("gymnast.shoe_size"));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("json"))
+            .expect("parses");
+    assert_eq!(json.as_array().map(Vec::len), Some(4));
+    let index = std::fs::read_to_string(out.join("index.html")).expect("index");
+    assert!(
+        !index.contains("http://") && !index.contains("https://"),
+        "no network references"
+    );
+    for row in &rows {
+        assert!(index.contains(&format!("href=\"{}\"", &row[col("page")])));
+    }
+}
+
+/// Same inputs and seed, identical files; a rerun over a partial folder
+/// completes it; no temporary files are left behind.
+#[test]
+fn report_is_deterministic_and_rerun_completes_it() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let inputs = report_inputs(dir.path());
+    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+    run_report(&inputs, &a).code(1);
+    run_report(&inputs, &b).code(1);
+    // Simulate a run killed part way: remove some files, then rerun.
+    std::fs::remove_file(b.join("index.html")).expect("rm");
+    std::fs::remove_file(b.join("paper-single.html")).expect("rm");
+    run_report(&inputs, &b).code(1);
+    let names = |d: &Path| {
+        let mut v: Vec<String> = std::fs::read_dir(d)
+            .expect("dir")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    };
+    assert_eq!(names(&a), names(&b));
+    assert!(
+        names(&a).iter().all(|n| !n.contains(".tmp-")),
+        "temporary file left: {:?}",
+        names(&a)
+    );
+    for n in names(&a) {
+        assert!(
+            std::fs::read(a.join(&n)).expect("a") == std::fs::read(b.join(&n)).expect("b"),
+            "{n} differs"
+        );
+    }
+}
+
+#[test]
+fn report_bad_usage_exits_2() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    landing()
+        .args(["report", "/no/such/folder", "--out"])
+        .arg(dir.path())
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("/no/such/folder"));
+    let empty = dir.path().join("empty");
+    std::fs::create_dir_all(&empty).expect("mkdir");
+    landing()
+        .arg("report")
+        .arg(&empty)
+        .arg("--out")
+        .arg(dir.path().join("o"))
+        .assert()
+        .code(2);
+    landing()
+        .args(["report", "--out"])
+        .arg(dir.path())
+        .assert()
+        .code(2);
+}
+
+fn chromium() -> PathBuf {
+    for c in ["/usr/bin/chromium", "/usr/bin/chromium-browser"] {
+        if Path::new(c).exists() {
+            return PathBuf::from(c);
+        }
+    }
+    panic!("Chromium is needed for this test: apt-get install chromium (.ci/run installs it)");
+}
+
+fn headless(profile: &Path) -> Process {
+    let mut c = Process::new(chromium());
+    c.args([
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--window-size=1280,900",
+    ])
+    .arg(format!("--user-data-dir={}", profile.display()));
+    c
+}
+
+/// index.html opens from disk in headless Chromium: the screenshot is not
+/// blank, and the rendered page holds the summary table with a row per
+/// problem.
+#[test]
+fn index_renders_in_headless_chromium() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let inputs = report_inputs(dir.path());
+    let out = dir.path().join("report");
+    run_report(&inputs, &out).code(1);
+    let url = format!("file://{}", out.join("index.html").display());
+    let shot = dir.path().join("index.png");
+    let status = headless(&dir.path().join("p1"))
+        .arg(format!("--screenshot={}", shot.display()))
+        .arg(&url)
+        .output()
+        .expect("chromium runs");
+    assert!(
+        shot.exists(),
+        "no screenshot: {}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+
+    let decoder = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(&shot).expect("png"),
+    ));
+    let mut reader = decoder.read_info().expect("png header");
+    let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+    let info = reader.next_frame(&mut buf).expect("png frame");
+    let px = info.color_type.samples();
+    let pixels: Vec<&[u8]> = buf[..info.buffer_size()].chunks(px).collect();
+    let dark = pixels
+        .iter()
+        .filter(|p| p.iter().take(3).all(|&c| c < 128))
+        .count();
+    let tinted = pixels
+        .iter()
+        .filter(|p| p.len() >= 3 && p[0] != p[2])
+        .count();
+    // Text is dark; the header row and error rows are tinted. A blank page
+    // has neither.
+    assert!(dark > 2000, "screenshot looks blank: {dark} dark pixels");
+    assert!(
+        tinted > 2000,
+        "no table shading in the screenshot: {tinted} tinted pixels"
+    );
+
+    let dom = headless(&dir.path().join("p2"))
+        .arg("--dump-dom")
+        .arg(&url)
+        .output()
+        .expect("chromium runs");
+    let dom = String::from_utf8_lossy(&dom.stdout);
+    assert!(dom.contains("<table id=\"summary\">"), "{dom}");
+    assert_eq!(
+        dom.matches("<tr").count(),
+        5,
+        "header and four problem rows: {dom}"
+    );
+}
+
+/// A report over 200 generated problems finishes with a row for each.
+/// (Its wall time with the default samples is in README.md.)
+#[test]
+fn report_over_200_generated_problems() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let inputs = dir.path().join("many");
+    std::fs::create_dir_all(&inputs).expect("mkdir");
+    for k in 0..200 {
+        let base = if k % 2 == 0 { SINGLE } else { DOUBLE };
+        let mass = 55.0 + (k % 20) as f64;
+        let text = base
+            .replace("mass_kg = 72.5227", &format!("mass_kg = {mass}"))
+            .replace("name = \"", &format!("name = \"#{k:03} "));
+        std::fs::write(inputs.join(format!("gymnast-{k:03}.toml")), text).expect("write");
+    }
+    let out = dir.path().join("report");
+    landing()
+        .args(["report", "--samples", "1000"])
+        .arg(&inputs)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .success();
+    let mut rdr = csv::Reader::from_path(out.join("summary.csv")).expect("csv");
+    let rows: Vec<csv::StringRecord> = rdr.records().map(|r| r.expect("row")).collect();
+    assert_eq!(rows.len(), 200);
+    assert!(rows.iter().all(|r| &r[2] == "ok"));
+}
+
+/// The committed comparisons in results/compare are what `landing compare`
+/// writes now (run from the repository root, as README.md says).
+#[test]
+fn committed_comparisons_are_current() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let cases: [(&str, &[&str]); 2] = [
+        (
+            "double-touchdown",
+            &[
+                "problems/strategies/double-layout.toml",
+                "problems/strategies/double-piked.toml",
+                "problems/strategies/double-tucked.toml",
+            ],
+        ),
+        (
+            "single-vs-double",
+            &["problems/paper-single.toml", "problems/paper-double.toml"],
+        ),
+    ];
+    for (name, problems) in cases {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let out = landing()
+            .current_dir(root)
+            .arg("compare")
+            .args(problems)
+            .arg("--out")
+            .arg(dir.path())
+            .assert()
+            .success()
+            .get_output()
+            .stdout
+            .clone();
+        let committed = root.join("results/compare").join(name);
+        assert!(
+            out == std::fs::read(committed.join("ranking.txt")).expect("ranking"),
+            "{name}/ranking.txt is stale"
+        );
+        for f in [
+            "compare.csv",
+            "compare.json",
+            "compare-bands.svg",
+            "compare-stick.svg",
+        ] {
+            let fresh = std::fs::read(dir.path().join(f)).expect("fresh");
+            assert!(
+                fresh == std::fs::read(committed.join(f)).expect("committed"),
+                "results/compare/{name}/{f} is stale"
+            );
+        }
+    }
+}
