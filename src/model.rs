@@ -40,6 +40,8 @@ pub struct Evaluation {
     pub balanced: bool,
     /// Signed balance margin (J): see [`crate::balance`].
     pub margin: f64,
+    /// Always "J".
+    pub margin_unit: &'static str,
     pub theta_f_rad: Option<f64>,
 }
 
@@ -151,6 +153,7 @@ impl Touchdown {
             theta_f_max_rad: self.body.theta_f_max(),
             balanced: bal.balanced,
             margin: bal.margin_j,
+            margin_unit: "J",
             theta_f_rad: bal.theta_f_rad,
         })
     }

@@ -97,3 +97,31 @@ fn time_in_window_is_width_over_omega0() {
         );
     }
 }
+
+/// A window far narrower than the 0.1 rad grid is still found, through the
+/// local-maximum refinement: a gymnast with 1 mm feet (toe = heel = 0.001 m)
+/// has windows under 0.001 rad wide, and their edges pass the same
+/// 1e-9 rad test.
+#[test]
+fn a_window_narrower_than_the_grid_is_found() {
+    let text = include_str!("../../problems/paper-double.toml")
+        .replace("toe_m = 0.19", "toe_m = 0.001")
+        .replace("heel_m = 0.05", "heel_m = 0.001");
+    let p = landing::Problem::from_toml_str(&text, "tiny-feet.toml").expect("valid");
+    let settings = WindowSettings::default();
+    for w in band(&p, BalanceRule::Capture, 5, &settings) {
+        assert_eq!(
+            w.intervals.len(),
+            1,
+            "ω0 {}: {:?}",
+            w.omega0_rad_s,
+            w.intervals
+        );
+        let iv = w.intervals[0];
+        assert!(iv.width_rad() < 0.001, "width {}", iv.width_rad());
+        let td = Touchdown::new(&p, BalanceRule::Capture, w.icm_kg_m2, w.omega0_rad_s);
+        let balanced = |t: f64| td.evaluate(t).expect("impact solves").balanced;
+        assert!(balanced(iv.theta0_min_rad + 1e-9) && !balanced(iv.theta0_min_rad - 1e-9));
+        assert!(balanced(iv.theta0_max_rad - 1e-9) && !balanced(iv.theta0_max_rad + 1e-9));
+    }
+}
