@@ -265,13 +265,14 @@ impl BalanceBody {
 /// `level` lies between `v(lo)` and `v(hi)` (both potentials are monotone on
 /// each side of their minimum).
 fn invert(v: impl Fn(f64) -> f64, level: f64, lo: f64, hi: f64) -> f64 {
-    crate::roots::brent(|t| v(t) - level, lo, hi, 1e-14).unwrap_or(
+    // Without a sign change (rounding at an end), the nearer end.
+    crate::roots::brent(|t| v(t) - level, lo, hi, 1e-14).unwrap_or_else(|| {
         if (v(lo) - level).abs() < (v(hi) - level).abs() {
             lo
         } else {
             hi
-        },
-    )
+        }
+    })
 }
 
 #[cfg(test)]

@@ -297,7 +297,7 @@ fn edge_near(f: &impl Fn(f64) -> f64, guess: f64, rising: bool) -> Option<f64> {
         let b = guess + dir * step;
         if inside(b) != inside(a) {
             let (lo, hi) = if a < b { (a, b) } else { (b, a) };
-            return roots::brent(f, lo, hi, 1e-13).or(Some(roots::bisect(inside, lo, hi, 1e-13)));
+            return Some(roots::edge(f, lo, hi, 1e-13));
         }
         a = b;
         step *= 2.0;

@@ -98,6 +98,13 @@ pub fn brent(f: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> Option<f64> 
     Some(b)
 }
 
+/// A boundary of `{x : f(x) > 0}` in `[lo, hi]`, given that `f(lo) > 0` and
+/// `f(hi) > 0` differ: Brent's method on `f`, or bisection on the verdict
+/// where Brent cannot run (a non-finite `f` at an end).
+pub fn edge(f: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> f64 {
+    brent(&f, lo, hi, tol).unwrap_or_else(|| bisect(|x| f(x) > 0.0, lo, hi, tol))
+}
+
 /// Where `inside` changes value in `[lo, hi]`, by bisection to `tol`, given
 /// that it differs at the two ends.
 pub fn bisect(inside: impl Fn(f64) -> bool, lo: f64, hi: f64, tol: f64) -> f64 {

@@ -144,12 +144,9 @@ pub fn intervals(margin: impl Fn(f64) -> f64, settings: &WindowSettings) -> (Vec
     let margins: Vec<f64> = thetas.iter().map(|&t| margin(t)).collect();
 
     let tol = settings.edge_tol_rad;
-    // Brent needs finite margins; where the impact has no root (margin −∞,
-    // not met on validated problems) bisect on the verdict instead.
-    let edge = |a: f64, b: f64| {
-        roots::brent(margin, a, b, tol)
-            .unwrap_or_else(|| roots::bisect(|t| margin(t) > 0.0, a, b, tol))
-    };
+    // Where the impact has no root the margin is −∞ (not met on validated
+    // problems): `roots::edge` then bisects on the verdict.
+    let edge = |a: f64, b: f64| roots::edge(margin, a, b, tol);
     // Edges in increasing θ0, each tagged with whether the margin rises
     // through it (an interval opens) or falls (it closes).
     let mut edges: Vec<(f64, bool)> = Vec::new();
