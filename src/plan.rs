@@ -524,11 +524,18 @@ impl Perturbed<'_> {
     /// Monte Carlo polish of the stick probability: compass search over
     /// `(θ0, Icm, H)` with common random numbers, moving only on a paired
     /// improvement more than 3 standard errors (McNemar) above zero.
-    fn polish(&self, start: Choice, samples: &Samples) -> Choice {
+    /// `start_out` is `start`'s outcomes on `samples`; returns the polished
+    /// choice with its outcomes.
+    fn polish(
+        &self,
+        start: Choice,
+        start_out: Vec<bool>,
+        samples: &Samples,
+    ) -> (Choice, Vec<bool>) {
         let (ilo, ihi) = self.problem.touchdown_icm_range();
         let (hlo, hhi) = self.problem.angular_momentum_range();
         let mut best = start;
-        let mut best_out = self.outcomes(best, samples);
+        let mut best_out = start_out;
         let width = self.interval_of(best).map_or(0.05, |iv| iv.width_rad());
         let mut steps = [0.25 * width, 0.125 * (ihi - ilo), 0.125 * (hhi - hlo)];
         for _level in 0..4 {
@@ -561,7 +568,7 @@ impl Perturbed<'_> {
             }
             steps = steps.map(|s| 0.5 * s);
         }
-        best
+        (best, best_out)
     }
 
     /// The window interval containing `c.θ0` at its configuration.
@@ -753,12 +760,13 @@ fn socp_step(uk: &[f64; 5], dk: f64, g: &[f64; 5], delta: f64) -> Option<[f64; 5
 }
 
 impl Perturbed<'_> {
-    /// All figures of a touchdown choice.
+    /// All figures of a touchdown choice, given its outcomes on the plan's
+    /// samples.
     fn target(
         &self,
         c: Choice,
         optimises: Option<Objective>,
-        samples: &Samples,
+        outcomes: &[bool],
         seed: u64,
     ) -> Option<Target> {
         let iv = self.interval_of(c)?;
@@ -767,8 +775,8 @@ impl Perturbed<'_> {
         let margin = (c.theta0 - iv.theta0_min_rad).min(iv.theta0_max_rad - c.theta0);
         let (conic, design) = self.robust_radius(c, iv);
         let sampled = self.sampled_radius(c, conic, &design, seed);
-        let k = self.outcomes(c, samples).iter().filter(|&&s| s).count() as u64;
-        let n = samples.len() as u64;
+        let k = outcomes.iter().filter(|&&s| s).count() as u64;
+        let n = outcomes.len() as u64;
         Some(Target {
             rank: 0,
             optimises,
@@ -815,32 +823,37 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
         .collect();
     let baseline_choice = baseline_choice(&model);
 
+    // Every candidate's outcomes on the samples, computed once: they pick
+    // the polish's start and give each target its stick probability.
+    let candidates: Vec<Choice> = choices
+        .iter()
+        .map(|(_, c)| *c)
+        .chain(baseline_choice)
+        .collect();
+    let mut outcomes: Vec<Vec<bool>> = candidates
+        .iter()
+        .map(|&c| model.outcomes(c, &samples))
+        .collect();
+
     // Polish the stick probability on the samples themselves, from the best
-    // of every candidate so far.
+    // candidate so far.
     if let Some(k) = choices
         .iter()
         .position(|(o, _)| *o == Objective::StickProbability)
     {
-        let starts: Vec<Choice> = choices
-            .iter()
-            .map(|(_, c)| *c)
-            .chain(baseline_choice)
-            .collect();
-        let counts: Vec<usize> = starts
-            .iter()
-            .map(|&c| model.outcomes(c, &samples).iter().filter(|&&s| s).count())
-            .collect();
-        let best = counts
-            .iter()
-            .enumerate()
-            .max_by_key(|(_, n)| **n)
-            .map_or(choices[k].1, |(j, _)| starts[j]);
-        choices[k].1 = model.polish(best, &samples);
+        let count = |out: &Vec<bool>| out.iter().filter(|&&s| s).count();
+        let j = (0..candidates.len())
+            .max_by_key(|&j| count(&outcomes[j]))
+            .unwrap_or(k);
+        let (c, out) = model.polish(candidates[j], outcomes[j].clone(), &samples);
+        choices[k].1 = c;
+        outcomes[k] = out;
     }
 
     let mut targets: Vec<Target> = choices
         .iter()
-        .filter_map(|&(o, c)| model.target(c, Some(o), &samples, settings.seed))
+        .zip(&outcomes)
+        .filter_map(|(&(o, c), out)| model.target(c, Some(o), out, settings.seed))
         .collect();
     // The chosen objective's optimum first, the rest by the same objective.
     let chosen = settings.objective;
@@ -855,7 +868,10 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
     for (k, t) in targets.iter_mut().enumerate() {
         t.rank = k + 1;
     }
-    let baseline = baseline_choice.and_then(|c| model.target(c, None, &samples, settings.seed));
+    let baseline = baseline_choice.and_then(|c| {
+        let out = outcomes.last()?;
+        model.target(c, None, out, settings.seed)
+    });
 
     Plan {
         problem: problem.name.clone(),
