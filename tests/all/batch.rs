@@ -3,23 +3,13 @@
 use std::path::{Path, PathBuf};
 use std::process::Command as Process;
 
-use assert_cmd::Command;
-
-fn landing() -> Command {
-    Command::cargo_bin("landing").expect("binary built")
-}
+use crate::common::{landing, stdout_ok};
 
 const DOUBLE: &str = include_str!("../../problems/paper-double.toml");
 const SINGLE: &str = include_str!("../../problems/paper-single.toml");
 
 fn json_of(args: &[&str]) -> serde_json::Value {
-    let out = landing()
-        .args(args)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
+    let out = stdout_ok(landing().args(args));
     serde_json::from_slice(&out).expect("JSON")
 }
 
@@ -358,17 +348,14 @@ fn committed_comparisons_are_current() {
     ];
     for (name, problems) in cases {
         let dir = tempfile::tempdir().expect("tempdir");
-        let out = landing()
-            .current_dir(root)
-            .arg("compare")
-            .args(problems)
-            .arg("--out")
-            .arg(dir.path())
-            .assert()
-            .success()
-            .get_output()
-            .stdout
-            .clone();
+        let out = stdout_ok(
+            landing()
+                .current_dir(root)
+                .arg("compare")
+                .args(problems)
+                .arg("--out")
+                .arg(dir.path()),
+        );
         let committed = root.join("results/compare").join(name);
         assert!(
             out == std::fs::read(committed.join("ranking.txt")).expect("ranking"),

@@ -3,31 +3,21 @@
 
 use std::path::Path;
 
-use assert_cmd::Command;
+use crate::common::{landing, stderr_with, stdout_ok};
 use predicates::prelude::*;
-
-fn landing() -> Command {
-    Command::cargo_bin("landing").expect("binary built")
-}
 
 const DOUBLE: &str = include_str!("../../problems/paper-double.toml");
 
 #[test]
 fn evaluate_prints_the_state_as_json() {
-    let out = landing()
-        .args([
-            "evaluate",
-            "paper-double",
-            "--theta0",
-            "-0.1",
-            "--omega0",
-            "10",
-        ])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
+    let out = stdout_ok(landing().args([
+        "evaluate",
+        "paper-double",
+        "--theta0",
+        "-0.1",
+        "--omega0",
+        "10",
+    ]));
     let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
     for key in [
         "theta0_rad",
@@ -57,22 +47,16 @@ fn evaluate_prints_the_state_as_json() {
 
 #[test]
 fn evaluate_reports_a_fall_with_null_rest_angle() {
-    let out = landing()
-        .args([
-            "evaluate",
-            "paper-single",
-            "--theta0",
-            "0.5",
-            "--omega0",
-            "6",
-            "--rule",
-            "paper",
-        ])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
+    let out = stdout_ok(landing().args([
+        "evaluate",
+        "paper-single",
+        "--theta0",
+        "0.5",
+        "--omega0",
+        "6",
+        "--rule",
+        "paper",
+    ]));
     let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
     assert_eq!(v["balanced"], serde_json::Value::Bool(false));
     assert!(v["margin"].as_f64().unwrap_or(0.0) < 0.0);
@@ -81,20 +65,14 @@ fn evaluate_reports_a_fall_with_null_rest_angle() {
 
 #[test]
 fn window_csv_has_the_exact_header_and_one_row_per_omega0() {
-    let out = landing()
-        .args([
-            "window",
-            "paper-single",
-            "--omega-steps",
-            "7",
-            "--format",
-            "csv",
-        ])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
+    let out = stdout_ok(landing().args([
+        "window",
+        "paper-single",
+        "--omega-steps",
+        "7",
+        "--format",
+        "csv",
+    ]));
     let mut rdr = csv::Reader::from_reader(out.as_slice());
     let header: Vec<String> = rdr
         .headers()
@@ -149,14 +127,11 @@ fn no_window_is_a_row_not_an_error() {
     let path = dir.path().join("backward.toml");
     std::fs::write(&path, DOUBLE.replace("vx0_m_s = 2.44", "vx0_m_s = -20.0")).expect("write");
     let w0_max = (123.67 / 6.63).to_string();
-    let out = landing()
-        .args(["window", "--format", "csv", "--omega0", &w0_max])
-        .arg(&path)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
+    let out = stdout_ok(
+        landing()
+            .args(["window", "--format", "csv", "--omega0", &w0_max])
+            .arg(&path),
+    );
     let text = String::from_utf8(out).expect("utf8");
     let rows: Vec<&str> = text.lines().skip(1).collect();
     assert_eq!(rows.len(), 1, "{text}");
@@ -339,14 +314,7 @@ fn bad_problem_files_exit_2_naming_file_and_key_without_output() {
         let path = dir.path().join(format!("bad-{k}.toml"));
         std::fs::write(&path, text).expect("write");
         let out = dir.path().join(format!("out-{k}.csv"));
-        let assert = landing()
-            .arg("window")
-            .arg(&path)
-            .arg("--out")
-            .arg(&out)
-            .assert()
-            .code(2);
-        let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+        let stderr = stderr_with(landing().arg("window").arg(&path).arg("--out").arg(&out), 2);
         assert!(
             stderr.contains(key),
             "{what}: stderr does not name `{key}`: {stderr}"
@@ -394,8 +362,7 @@ fn bad_flags_exit_2_naming_the_flag() {
         (vec!["frobnicate"], "frobnicate"),
     ];
     for (args, key) in cases {
-        let assert = landing().args(&args).assert().code(2);
-        let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+        let stderr = stderr_with(landing().args(&args), 2);
         assert!(
             stderr.contains(key),
             "{args:?}: stderr does not name `{key}`: {stderr}"
@@ -406,13 +373,7 @@ fn bad_flags_exit_2_naming_the_flag() {
 
 #[test]
 fn plan_with_no_problem_plans_both_paper_dismounts() {
-    let out = landing()
-        .args(["plan", "--samples", "2000"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
+    let out = stdout_ok(landing().args(["plan", "--samples", "2000"]));
     let text = String::from_utf8(out).expect("utf8");
     assert!(
         text.contains("Single backward somersault") && text.contains("Double backward somersault"),
@@ -423,22 +384,16 @@ fn plan_with_no_problem_plans_both_paper_dismounts() {
 
 #[test]
 fn plan_json_has_the_documented_shape() {
-    let out = landing()
-        .args([
-            "plan",
-            "paper-double",
-            "--format",
-            "json",
-            "--samples",
-            "2000",
-            "--seed",
-            "3",
-        ])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
+    let out = stdout_ok(landing().args([
+        "plan",
+        "paper-double",
+        "--format",
+        "json",
+        "--samples",
+        "2000",
+        "--seed",
+        "3",
+    ]));
     let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
     for key in [
         "problem",
@@ -481,15 +436,7 @@ fn plan_json_has_the_documented_shape() {
 /// committed results/plan files are what the default plan writes.
 #[test]
 fn plan_is_deterministic_and_matches_the_committed_results() {
-    let run = |args: &[&str]| {
-        landing()
-            .args(args)
-            .assert()
-            .success()
-            .get_output()
-            .stdout
-            .clone()
-    };
+    let run = |args: &[&str]| stdout_ok(landing().args(args));
     let a = run(&[
         "plan",
         "paper-single",
@@ -556,8 +503,7 @@ fn plan_bad_flags_exit_2() {
         (vec!["plan", "--format", "csv"], "--format"),
         (vec!["plan", "paper-triple"], "paper-triple"),
     ] {
-        let assert = landing().args(&args).assert().code(2);
-        let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+        let stderr = stderr_with(landing().args(&args), 2);
         assert!(stderr.contains(key), "{args:?}: {stderr}");
     }
 }
@@ -585,8 +531,7 @@ fn bad_uncertainty_and_strategy_sections_exit_2() {
     {
         let path = dir.path().join(format!("u{k}.toml"));
         std::fs::write(&path, format!("{DOUBLE}\n{extra}")).expect("write");
-        let assert = landing().arg("plan").arg(&path).assert().code(2);
-        let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+        let stderr = stderr_with(landing().arg("plan").arg(&path), 2);
         assert!(stderr.contains(key), "{extra}: {stderr}");
     }
     let both = DOUBLE.replace(
@@ -595,8 +540,7 @@ fn bad_uncertainty_and_strategy_sections_exit_2() {
     );
     let path = dir.path().join("both.toml");
     std::fs::write(&path, both).expect("write");
-    let assert = landing().arg("plan").arg(&path).assert().code(2);
-    let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
+    let stderr = stderr_with(landing().arg("plan").arg(&path), 2);
     assert!(
         stderr.contains("dismount.angular_momentum_range_kg_m2_s"),
         "{stderr}"

@@ -1,6 +1,23 @@
 //! Shared helpers.
 
+use assert_cmd::Command;
 use landing::Problem;
+
+/// The `landing` binary under test.
+pub fn landing() -> Command {
+    Command::cargo_bin("landing").expect("binary built")
+}
+
+/// Run `cmd`, require success, return its standard output.
+pub fn stdout_ok(cmd: &mut Command) -> Vec<u8> {
+    cmd.assert().success().get_output().stdout.clone()
+}
+
+/// Run `cmd`, require exit status `code`, return its standard error.
+pub fn stderr_with(cmd: &mut Command, code: i32) -> String {
+    let assert = cmd.assert().code(code);
+    String::from_utf8_lossy(&assert.get_output().stderr).into_owned()
+}
 
 /// The built-in problems, Tables 1–2 of the paper (MODEL.md "Data").
 pub fn paper(name: &str) -> Problem {
