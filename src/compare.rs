@@ -31,18 +31,10 @@ pub struct Strategy {
 
 impl Strategy {
     pub fn compute(problem: &Problem, settings: &PlanSettings) -> Strategy {
-        let (ilo, ihi) = problem.touchdown_icm_range();
-        let h = problem.dismount.angular_momentum_kg_m2_s;
         Strategy {
             source: problem.source.clone(),
             plan: plan::plan(problem, settings),
-            windows: window::band_over(
-                problem,
-                settings.rule,
-                (h / ihi, h / ilo),
-                BAND_STEPS,
-                &settings.window,
-            ),
+            windows: window::touchdown_band(problem, settings.rule, BAND_STEPS, &settings.window),
             stick_curve: plan::stick_curve(problem, settings, CURVE_POINTS),
         }
     }
@@ -110,8 +102,7 @@ pub fn json(strategies: &[Strategy]) -> String {
 /// The same rows as CSV, in input order.
 pub fn csv(strategies: &[Strategy]) -> String {
     let rank = ranks(strategies);
-    let mut w = ::csv::Writer::from_writer(Vec::new());
-    let _ = w.write_record([
+    let header = [
         "problem",
         "name",
         "rank",
@@ -128,12 +119,13 @@ pub fn csv(strategies: &[Strategy]) -> String {
         "stick_probability_ci95_lo",
         "stick_probability_ci95_hi",
         "baseline_stick_probability",
-    ]);
+    ];
+    let mut rows: Vec<Vec<String>> = Vec::new();
     let opt = |x: Option<f64>| x.map(num).unwrap_or_default();
     for (s, r) in strategies.iter().zip(rank) {
         let t = s.best();
         let f = |g: fn(&Target) -> f64| t.map(|t| num(g(t))).unwrap_or_default();
-        let _ = w.write_record([
+        rows.push(vec![
             s.source.clone(),
             s.plan.problem.clone(),
             r.to_string(),
@@ -152,7 +144,7 @@ pub fn csv(strategies: &[Strategy]) -> String {
             opt(s.plan.baseline.as_ref().map(|b| b.stick_probability)),
         ]);
     }
-    String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
+    crate::output::csv_text(&header, rows)
 }
 
 /// The ranked table for people.

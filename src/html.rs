@@ -29,15 +29,7 @@ pub struct ProblemReport {
 
 impl ProblemReport {
     pub fn compute(problem: Problem, input_text: String, settings: &PlanSettings) -> Self {
-        let (ilo, ihi) = problem.touchdown_icm_range();
-        let h = problem.dismount.angular_momentum_kg_m2_s;
-        let windows = window::band_over(
-            &problem,
-            settings.rule,
-            (h / ihi, h / ilo),
-            BAND_STEPS,
-            &settings.window,
-        );
+        let windows = window::touchdown_band(&problem, settings.rule, BAND_STEPS, &settings.window);
         let plan = plan::plan(&problem, settings);
         ProblemReport {
             problem,
@@ -306,8 +298,7 @@ pub fn summary(entries: &[Entry]) -> Vec<SummaryRow> {
 }
 
 pub fn summary_csv(rows: &[SummaryRow]) -> String {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    let _ = w.write_record([
+    let header = [
         "input",
         "page",
         "status",
@@ -323,10 +314,10 @@ pub fn summary_csv(rows: &[SummaryRow]) -> String {
         "robust_radius_sigma",
         "stick_probability",
         "baseline_stick_probability",
-    ]);
+    ];
     let o = |x: Option<f64>| x.map(num).unwrap_or_default();
-    for r in rows {
-        let _ = w.write_record([
+    let lines = rows.iter().map(|r| {
+        vec![
             r.input.clone(),
             r.page.clone(),
             r.status.clone(),
@@ -342,9 +333,9 @@ pub fn summary_csv(rows: &[SummaryRow]) -> String {
             o(r.robust_radius_sigma),
             o(r.stick_probability),
             o(r.baseline_stick_probability),
-        ]);
-    }
-    String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
+        ]
+    });
+    crate::output::csv_text(&header, lines)
 }
 
 pub fn summary_json(rows: &[SummaryRow]) -> String {

@@ -52,8 +52,6 @@ pub struct Impact {
     pub vy_i_m_s: f64,
     pub impulse_x_n_s: f64,
     pub impulse_y_n_s: f64,
-    /// Newton iterations used (for the benches' cost accounting).
-    pub iterations: u32,
 }
 
 /// Everything eqs. 1–3 and the feet-stop conditions give for a trial `ωi`.
@@ -159,12 +157,12 @@ pub fn solve(input: &ImpactInput) -> Option<Impact> {
 /// neighbouring `θ0`); the bracket is still grown around it, so a poor guess
 /// costs iterations, not correctness.
 pub fn solve_from(input: &ImpactInput, guess: f64) -> Option<Impact> {
-    let (omega_i, iterations) = root_from(input, Some(guess))?;
-    Some(finish(trial(input, omega_i), omega_i, iterations))
+    let omega_i = root_from(input, Some(guess))?;
+    Some(finish(trial(input, omega_i), omega_i))
 }
 
 /// From `guess` if given and it leads to a root, else from the estimate.
-fn root_from(input: &ImpactInput, guess: Option<f64>) -> Option<(f64, u32)> {
+fn root_from(input: &ImpactInput, guess: Option<f64>) -> Option<f64> {
     guess
         .and_then(|g| root(input, g))
         .or_else(|| root(input, estimate(input)))
@@ -172,7 +170,7 @@ fn root_from(input: &ImpactInput, guess: Option<f64>) -> Option<(f64, u32)> {
 
 /// Only `(ωi, θi)`, skipping the impulses: the window search's hot path.
 pub fn post_impact_state(input: &ImpactInput, guess: Option<f64>) -> Option<(f64, f64)> {
-    let (w, _) = root_from(input, guess)?;
+    let w = root_from(input, guess)?;
     let theta_i = input.theta0_rad + (input.omega0_rad_s + w) * input.impact_duration_s / 2.0;
     Some((w, theta_i))
 }
@@ -189,8 +187,8 @@ const NEWTON_TOL: f64 = 1e-12;
 /// hold to 1e-10.
 const NEWTON_LAST_STEP: f64 = 1e-6;
 
-/// The physical root `ωi` and the residual evaluations spent.
-fn root(input: &ImpactInput, guess: f64) -> Option<(f64, u32)> {
+/// The physical root `ωi`.
+fn root(input: &ImpactInput, guess: f64) -> Option<f64> {
     let mut w = guess;
     let mut iterations = 0u32;
     // Plain Newton first: the residual is smooth with slope ≈ Icm + m r² > 0
@@ -199,7 +197,7 @@ fn root(input: &ImpactInput, guess: f64) -> Option<(f64, u32)> {
         let t = trial(input, w);
         iterations += 1;
         if t.residual == 0.0 {
-            return Some((w, iterations));
+            return Some(w);
         }
         if t.slope <= 0.0 {
             break;
@@ -207,25 +205,24 @@ fn root(input: &ImpactInput, guess: f64) -> Option<(f64, u32)> {
         let step = t.residual / t.slope;
         w -= step;
         if step.abs() <= NEWTON_LAST_STEP {
-            return Some((w, iterations));
+            return Some(w);
         }
         if (w - guess).abs() > MAX_BRACKET_HALF_WIDTH {
             break;
         }
     }
-    bracketed(input, guess, iterations)
+    bracketed(input, guess)
 }
 
 /// Safeguarded Newton inside a bracket grown from `guess`: the fallback when
 /// plain Newton wanders.
-fn bracketed(input: &ImpactInput, guess: f64, mut iterations: u32) -> Option<(f64, u32)> {
+fn bracketed(input: &ImpactInput, guess: f64) -> Option<f64> {
     let f = |w: f64| trial(input, w).residual;
     let mut half = 0.5;
     let (mut lo, mut hi);
     loop {
         lo = guess - half;
         hi = guess + half;
-        iterations += 2;
         if f(lo) <= 0.0 && f(hi) >= 0.0 {
             break;
         }
@@ -237,9 +234,8 @@ fn bracketed(input: &ImpactInput, guess: f64, mut iterations: u32) -> Option<(f6
     let mut w = 0.5 * (lo + hi);
     for _ in 0..200 {
         let t = trial(input, w);
-        iterations += 1;
         if t.residual == 0.0 {
-            return Some((w, iterations));
+            return Some(w);
         }
         if t.residual > 0.0 {
             hi = w;
@@ -259,14 +255,14 @@ fn bracketed(input: &ImpactInput, guess: f64, mut iterations: u32) -> Option<(f6
         if (next - w).abs() <= NEWTON_TOL * (1.0 + w.abs())
             || hi - lo <= NEWTON_TOL * (1.0 + w.abs())
         {
-            return Some((next, iterations));
+            return Some(next);
         }
         w = next;
     }
     None
 }
 
-fn finish(t: Trial, omega_i: f64, iterations: u32) -> Impact {
+fn finish(t: Trial, omega_i: f64) -> Impact {
     Impact {
         omega_i_rad_s: omega_i,
         theta_i_rad: t.theta_i,
@@ -275,7 +271,6 @@ fn finish(t: Trial, omega_i: f64, iterations: u32) -> Impact {
         vy_i_m_s: t.vy_i,
         impulse_x_n_s: t.jx,
         impulse_y_n_s: t.jy,
-        iterations,
     }
 }
 

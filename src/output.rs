@@ -25,12 +25,24 @@ pub const WINDOW_CSV_HEADER: [&str; 10] = [
     "theta_f_max_rad",
 ];
 
+/// CSV text from a header and rows (in memory: writing cannot fail).
+pub fn csv_text<R, F>(header: &[&str], rows: R) -> String
+where
+    R: IntoIterator<Item = F>,
+    F: IntoIterator<Item = String>,
+{
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let _ = w.write_record(header);
+    for row in rows {
+        let _ = w.write_record(row);
+    }
+    String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
+}
+
 /// Windows as CSV: one row per interval; a window with no interval gets one
 /// row whose `interval` and four window fields are empty.
 pub fn windows_csv(windows: &[Window]) -> String {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    // Writing to a Vec cannot fail.
-    let _ = w.write_record(WINDOW_CSV_HEADER);
+    let mut rows: Vec<Vec<String>> = Vec::new();
     for win in windows {
         let head = [num(win.omega0_rad_s), num(win.icm_kg_m2), num(win.r_m)];
         let tail = [num(win.theta_f_min_rad), num(win.theta_f_max_rad)];
@@ -40,7 +52,7 @@ pub fn windows_csv(windows: &[Window]) -> String {
                 .cloned()
                 .chain(std::iter::repeat_n(String::new(), 5))
                 .chain(tail.iter().cloned());
-            let _ = w.write_record(row);
+            rows.push(row.collect());
         }
         for (k, iv) in win.intervals.iter().enumerate() {
             let row = head.iter().cloned().chain([
@@ -50,10 +62,10 @@ pub fn windows_csv(windows: &[Window]) -> String {
                 num(iv.width_rad()),
                 num(iv.width_rad() / win.omega0_rad_s),
             ]);
-            let _ = w.write_record(row.chain(tail.iter().cloned()));
+            rows.push(row.chain(tail.iter().cloned()).collect());
         }
     }
-    String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
+    csv_text(&WINDOW_CSV_HEADER, rows)
 }
 
 #[derive(Serialize)]

@@ -2,7 +2,6 @@
 //! validated before anything is computed. Every rejection names the file, the
 //! key, the value and what is allowed; unknown keys are errors.
 
-use std::fmt::Write as _;
 use std::path::Path;
 
 use serde::Serialize;
@@ -37,18 +36,6 @@ pub enum ProblemError {
         value: String,
         allowed: String,
     },
-}
-
-impl ProblemError {
-    /// The dotted key the error is about, if any.
-    pub fn key(&self) -> Option<&str> {
-        match self {
-            ProblemError::Missing { key, .. }
-            | ProblemError::Unknown { key, .. }
-            | ProblemError::Invalid { key, .. } => Some(key),
-            _ => None,
-        }
-    }
 }
 
 /// The gymnast (paper, Table 1 and Fig. 3).
@@ -251,6 +238,13 @@ impl Problem {
                 self.gymnast.inertia_max_kg_m2,
             ),
         }
+    }
+
+    /// `ω0 = H / Icm` over the touchdown `Icm` range (the nominal `H`).
+    pub fn touchdown_omega0_range(&self) -> (f64, f64) {
+        let (ilo, ihi) = self.touchdown_icm_range();
+        let h = self.dismount.angular_momentum_kg_m2_s;
+        (h / ihi, h / ilo)
     }
 
     /// The angular momentum range the planner may choose (a single value
@@ -758,9 +752,7 @@ impl Reader<'_> {
 
 /// A number as a person would write it in the file.
 fn fmt_num(x: f64) -> String {
-    let mut s = String::new();
-    let _ = write!(s, "{x}");
-    s
+    format!("{x}")
 }
 
 #[cfg(test)]

@@ -419,8 +419,7 @@ pub fn files(
 
 /// Figs. 5–7 data: the model's state on both boundaries of every window.
 pub fn boundaries_csv(r: &Reproduction) -> String {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    let _ = w.write_record([
+    let header = [
         "dismount",
         "boundary",
         "omega0_rad_s",
@@ -432,11 +431,12 @@ pub fn boundaries_csv(r: &Reproduction) -> String {
         "impulse_x_n_s",
         "impulse_y_n_s",
         "theta_f_rad",
-    ]);
+    ];
+    let mut rows: Vec<Vec<String>> = Vec::new();
     for d in r.dismounts() {
         for (name, evals) in [("theta0_min", &d.forward), ("theta0_max", &d.backward)] {
             for e in evals {
-                let _ = w.write_record([
+                rows.push(vec![
                     d.label.to_string(),
                     name.to_string(),
                     output::num(e.omega0_rad_s),
@@ -452,7 +452,7 @@ pub fn boundaries_csv(r: &Reproduction) -> String {
             }
         }
     }
-    String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
+    output::csv_text(&header, rows)
 }
 
 fn line(label: String, points: Vec<(f64, f64)>, colour: usize, style: Style) -> Series {

@@ -222,9 +222,19 @@ pub fn band(
     band_over(problem, rule, problem.omega0_range(), n, settings)
 }
 
-/// The band over `ω0` in `[lo, hi]` (for instance a strategy's touchdown
-/// range), with `Icm = H/ω0`.
-pub fn band_over(
+/// The band over the touchdown `ω0` range a `[strategy]` allows
+/// ([`Problem::touchdown_omega0_range`]; the whole body range without one).
+pub fn touchdown_band(
+    problem: &Problem,
+    rule: BalanceRule,
+    n: usize,
+    settings: &WindowSettings,
+) -> Vec<Window> {
+    band_over(problem, rule, problem.touchdown_omega0_range(), n, settings)
+}
+
+/// The band over `ω0` in `[lo, hi]`, with `Icm = H/ω0`.
+fn band_over(
     problem: &Problem,
     rule: BalanceRule,
     (lo, hi): (f64, f64),
