@@ -557,45 +557,36 @@ pub fn figures(r: &Reproduction) -> Vec<(String, Result<String, PlotError>)> {
         ],
     ));
 
-    // Figs. 8–9: width and time in window against ω0.
-    let against_omega = |f: fn(&Window) -> f64| {
-        ds.iter()
-            .enumerate()
-            .map(|(k, d)| {
-                line(
-                    d.label.to_string(),
-                    d.windows.iter().map(|w| (w.omega0_rad_s, f(w))).collect(),
-                    k,
-                    Style::Line,
-                )
-            })
-            .collect()
-    };
-    let chart_w = |title: &str, y: &str, yr: (f64, f64), series| Chart {
-        title: title.into(),
-        x_label: "ω0 (rad/s)".into(),
-        y_label: y.into(),
+    // Figs. 8–9: width and time in window against ω0, on the paper's axes.
+    let bands: Vec<(&str, &[Window])> =
+        ds.iter().map(|d| (d.label, d.windows.as_slice())).collect();
+    let fixed = |chart: Chart, y_range: (f64, f64)| Chart {
         x_range: Some((5.0, 20.0)),
-        y_range: Some(yr),
-        series,
-        legend: Corner::UpperRight,
+        y_range: Some(y_range),
+        ..chart
     };
     figs.push((
         "fig8.svg",
-        vec![chart_w(
-            "Fig. 8 — window width θ0_max − θ0_min",
-            "θ0_max − θ0_min (rad)",
+        vec![fixed(
+            charts::against_omega0(
+                "Fig. 8 — window width θ0_max − θ0_min",
+                "θ0_max − θ0_min (rad)",
+                &bands,
+                Window::width_rad,
+            ),
             (0.075, 0.105),
-            against_omega(Window::width_rad),
         )],
     ));
     figs.push((
         "fig9.svg",
-        vec![chart_w(
-            "Fig. 9 — time in window",
-            "time (s)",
+        vec![fixed(
+            charts::against_omega0(
+                "Fig. 9 — time in window",
+                "time (s)",
+                &bands,
+                Window::time_in_window_s,
+            ),
             (0.005, 0.015),
-            against_omega(Window::time_in_window_s),
         )],
     ));
 
