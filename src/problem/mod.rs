@@ -17,11 +17,13 @@ use thiserror::Error;
 use crate::balance::BalanceRule;
 
 mod body;
+mod flight;
 mod read;
 
 pub use body::{
     BodyModel, NamedShape, ProblemBody, TouchdownShape, RADIUS_TABLE_ERROR_M, TABLE_POINTS,
 };
+pub use flight::{FlightUncertainty, LandingShape, ProblemFlight};
 
 /// Why a problem file was rejected. Every variant names the file (a path or
 /// a built-in name); values are shown in short form ([`crate::fmt::num`])
@@ -468,6 +470,9 @@ pub struct Problem {
     /// The segmental body (`[body]`), when the problem has one instead of
     /// `[gymnast]`'s inertia range and radius curve.
     pub body: Option<ProblemBody>,
+    /// The flight from take-off (`[takeoff]` and `[technique]`, issue 9),
+    /// when the problem has one; it then has a `body` too.
+    pub flight: Option<ProblemFlight>,
 }
 
 /// The built-in problems: `(name, TOML text)`, Tables 1–2 of the paper;

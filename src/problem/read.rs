@@ -386,6 +386,7 @@ impl Reader<'_> {
             uncertainty,
             strategy,
             body,
+            flight: None,
         })
     }
 
