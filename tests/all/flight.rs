@@ -681,96 +681,70 @@ fn trajectory_and_strip() {
     );
 }
 
-/// The paper's two dismounts (Sheets & Hubbard 2007, Table 2; docs/model.md):
-/// single `H` 69.52, `vx` 1.22, `vyr` 4.47, 1.16 s; double 123.67, 2.44,
-/// 3.87, 1.06 s. Straight body, arms overhead for the single; for the double
-/// the arms drop to the sides over 0.3 s after release (assumption). The
-/// release CM height is set so that a touchdown at the centre of the landing
-/// window comes at the paper's flight time; the trunk angle that gives it is
-/// solved for. Prints the figures for the report.
+/// The paper's two dismounts flown (`landing::reproduce::flight`, the
+/// REPORT.md flight section; Sheets & Hubbard 2007, Table 2). The
+/// construction is checked by flying the solved release again with the
+/// public API: the touchdown comes at the paper's flight time (1.16 s
+/// single, 1.06 s double; to 1e-9 s, the touchdown solve is 1e-12 s) leaning
+/// at the centre of the landing window (to 1e-9 rad: the trunk-angle solve
+/// is 1e-13 rad and the lean moves one-for-one with it), and sticks. The
+/// release trunk-angle band's edges are edges: 1e-6 rad inside sticks,
+/// 1e-6 rad outside does not (the edge solve is 1e-12 rad).
 #[test]
-fn paper_dismounts_rotation_and_release_angle() {
-    let body = paper_body();
-    let straight_up = Shape::new(0.0, 0.0, std::f64::consts::PI);
-    for (name, h, vx, vyr, t_flight, tech) in [
-        (
-            "single",
-            69.52,
-            1.22,
-            4.47,
-            1.16,
-            Technique {
-                takeoff_shape: straight_up,
-                flight_shape: straight_up,
-                tuck_duration_s: 0.0,
-                landing_shape: straight_up,
-                opening_duration_s: 0.0,
-            },
-        ),
-        (
-            "double",
-            123.67,
-            2.44,
-            3.87,
-            1.06,
-            Technique {
-                takeoff_shape: straight_up,
-                flight_shape: LAYOUT,
-                tuck_duration_s: 0.3,
-                landing_shape: LAYOUT,
-                opening_duration_s: 0.0,
-            },
-        ),
-    ] {
-        let f = Flight::new(&body, &tech, G).expect("valid");
-        let (i, r) = f.landing_inertia();
-        let probe = TouchdownState {
-            time_s: t_flight,
-            theta0_rad: 0.0,
-            omega0_rad_s: h / i,
-            icm_kg_m2: i,
-            r_m: r,
-            vx0_m_s: vx,
-            vy0_m_s: vyr - G * t_flight,
-            rotation_rad: 0.0,
-            cm_m: [0.0, 0.0],
-        };
-        let window = f.theta0_window(&probe, &LandingSettings::PAPER);
-        let centre = window[0].centre_rad();
-        let n = if name == "single" { 1 } else { 2 };
+fn paper_dismounts_are_reachable_in_flight() {
+    let flown = landing::reproduce::flight::fly_paper_dismounts().expect("built-in data");
+    let problem = Problem::builtin("paper-gymnast").expect("built in");
+    let body = problem.body.as_ref().expect("body");
+    let set = problem.landing_settings();
+    for d in &flown {
+        let f = Flight::new(&body.body, &d.technique, G).expect("valid");
+        let phi0 = d.release_trunk_angle_rad.expect("reachable");
         let to = Takeoff {
-            cm_height_m: body.ankle_height_m() + r * centre.cos() - vyr * t_flight
-                + 0.5 * G * t_flight * t_flight,
-            vx_m_s: vx,
-            vy_m_s: vyr,
-            angular_momentum_kg_m2_s: h,
-            trunk_angle_rad: 0.0,
-            somersaults: n,
-        };
-        let open = tech.tuck_duration_s;
-        let phi0 = f
-            .trunk_angle_for_theta0(&to, open, centre)
-            .expect("reachable");
-        let to = Takeoff {
+            cm_height_m: d.release_cm_height_m,
+            vx_m_s: d.release.vx_m_s,
+            vy_m_s: d.release.vy_m_s,
+            angular_momentum_kg_m2_s: d.release.angular_momentum_kg_m2_s,
             trunk_angle_rad: phi0,
-            ..to
+            somersaults: d.release.somersaults,
         };
-        let fl = f
-            .fly_and_land(&to, open, &LandingSettings::PAPER)
-            .expect("valid");
+        let open = d.technique.tuck_duration_s;
+        let fl = f.fly_and_land(&to, open, &set).expect("valid");
         let td = touchdown(fl.arrival);
-        // The construction makes the touchdown come at the paper's time.
-        assert_abs_diff_eq!(td.time_s, t_flight, epsilon = 1e-9);
-        assert_abs_diff_eq!(td.theta0_rad, centre, epsilon = 1e-9);
-        assert!(fl.stuck());
+        assert_abs_diff_eq!(td.time_s, d.release.flight_time_s, epsilon = 1e-9);
+        assert_abs_diff_eq!(td.theta0_rad, d.theta0_target_rad, epsilon = 1e-9);
+        assert!(fl.stuck(), "{}", d.release.label);
+        // The target is the window's centre, computed on the paper's state.
+        let [w] = d.theta0_window_rad[..] else {
+            panic!("{}: one window expected", d.release.label)
+        };
+        assert_abs_diff_eq!(d.theta0_target_rad, 0.5 * (w[0] + w[1]), epsilon = 1e-15);
+        let band = d
+            .release_trunk_angle_window_rad
+            .iter()
+            .find(|b| b[0] < phi0 && phi0 < b[1])
+            .expect("the solved angle sticks");
+        let sticks = |phi: f64| {
+            let t = Takeoff {
+                trunk_angle_rad: phi,
+                ..to
+            };
+            f.fly_and_land(&t, open, &set).expect("valid").stuck()
+        };
+        for (edge, inward) in [(band[0], 1.0), (band[1], -1.0)] {
+            assert!(
+                sticks(edge + inward * 1e-6),
+                "{} inside {edge}",
+                d.release.label
+            );
+            assert!(
+                !sticks(edge - inward * 1e-6),
+                "{} outside {edge}",
+                d.release.label
+            );
+        }
         println!(
-            "paper {name}: I_land {i:.3} kg m², ω0 {:.3} rad/s, θ0 window {:?}, centre {centre:.4} rad; rotation {:.4} rad = {:.4} turns; release CM height {:.3} m; release trunk angle {phi0:.4} rad ({:.1}°)",
-            td.omega0_rad_s,
-            window,
-            td.rotation_rad,
-            td.rotation_rad / std::f64::consts::TAU,
-            to.cm_height_m,
-            phi0.to_degrees()
+            "paper {}: rotation {:.4} rad, release trunk angle {phi0:.4} rad, band {band:?}",
+            d.release.label, d.rotation_rad
         );
     }
 }

@@ -2,6 +2,8 @@
 //! every item of docs/model.md §8 ("What reproduced means") against what this model
 //! computes.
 
+pub mod flight;
+
 use std::fmt::Write as _;
 
 use serde::Serialize;
@@ -667,7 +669,8 @@ pub fn files(
     for (name, chart) in figures(main) {
         out.push((name, chart?));
     }
-    out.push(("REPORT.md".to_string(), report(main, other, &fig3)));
+    let flown = flight::fly_paper_dismounts();
+    out.push(("REPORT.md".to_string(), report(main, other, &fig3, &flown)));
     Ok(out)
 }
 
@@ -854,7 +857,14 @@ pub fn figures(r: &Reproduction) -> Vec<(String, Result<String, PlotError>)> {
 
 /// `REPORT.md`: every claim beside the number computed, for the main rule,
 /// then the same checks under the other rule for comparison.
-pub fn report(main: &Reproduction, other: &Reproduction, fig3: &Fig3) -> String {
+/// `flown` is the flight section's data ([`flight::fly_paper_dismounts`]);
+/// an error there is written into the section, not raised.
+pub fn report(
+    main: &Reproduction,
+    other: &Reproduction,
+    fig3: &Fig3,
+    flown: &Result<[flight::FlownDismount; 2], flight::FlightReproductionError>,
+) -> String {
     let mut s = String::new();
     let claims = main.claims();
     let held = claims.iter().filter(|c| c.holds).count();
@@ -921,6 +931,12 @@ pub fn report(main: &Reproduction, other: &Reproduction, fig3: &Fig3) -> String 
     }
     let _ = writeln!(s, "\n![Fig. 4](fig4.svg)");
     fig3.report_section(&mut s);
+    match flown {
+        Ok(f) => flight::report_section(f, &mut s),
+        Err(e) => {
+            let _ = writeln!(s, "\n## Flight\n\nNot computed: {e}.");
+        }
+    }
     s
 }
 
