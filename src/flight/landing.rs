@@ -4,6 +4,8 @@
 //! [`crate::model::Touchdown::evaluate`] joins them, so that the margin is
 //! the one `landing evaluate` gives for the same state.
 
+use std::f64::consts::FRAC_PI_2;
+
 use serde::Serialize;
 
 use super::{Arrival, Flight, FlightError, NoLandingReason, Takeoff, TouchdownState};
@@ -39,23 +41,22 @@ impl LandingSettings {
 
     /// Checks the foot and the impact duration.
     pub fn validate(&self) -> Result<(), FlightError> {
-        check(
-            "body.toe_m",
-            self.toe_m,
-            |x| x > 0.0 && x < 1.0,
-            "a length in (0, 1) m",
-        )?;
-        check(
-            "body.heel_m",
-            self.heel_m,
-            |x| x > 0.0 && x < 1.0,
-            "a length in (0, 1) m",
-        )?;
-        check(
+        use crate::problem::limits::{FOOT_M, IMPACT_DURATION_S};
+        let within = |key, x: f64, limit: &crate::problem::Limit, what: &str| {
+            check(
+                key,
+                x,
+                |v| limit.contains(v),
+                format!("{what} in {}", limit.describe()),
+            )
+        };
+        within("body.toe_m", self.toe_m, &FOOT_M, "a length")?;
+        within("body.heel_m", self.heel_m, &FOOT_M, "a length")?;
+        within(
             "model.impact_duration_s",
             self.impact_duration_s,
-            |x| x > 0.0 && x <= 1.0,
-            "a duration in (0, 1] s",
+            &IMPACT_DURATION_S,
+            "a duration",
         )
     }
 
@@ -233,6 +234,23 @@ fn fall_of(b: &BalanceBody, rule: BalanceRule, theta_i: f64, omega_i: f64) -> Fa
     }
 }
 
+/// Every number of the impact input is finite.
+fn input_finite(i: &ImpactInput) -> bool {
+    [
+        i.mass_kg,
+        i.icm_kg_m2,
+        i.r_m,
+        i.gravity_m_s2,
+        i.impact_duration_s,
+        i.vx0_m_s,
+        i.vy0_m_s,
+        i.theta0_rad,
+        i.omega0_rad_s,
+    ]
+    .iter()
+    .all(|x| x.is_finite())
+}
+
 impl Flight {
     /// Impact and balance of `touchdown` for this flight's body (mass) and
     /// gravity with the foot and rule of `settings`.
@@ -259,6 +277,30 @@ impl Flight {
             g,
         );
         match impact::solve(&input) {
+            // The model's domain (docs/model.md §2, as `model::Touchdown::assess`):
+            // a touchdown number that is not finite, or an impact that leaves
+            // the CM at or below the ankle (|θi| ≥ π/2), is a fall with margin
+            // −∞, in the direction of the lean.
+            Some(imp)
+                if imp.theta_i_rad.is_nan()
+                    || imp.theta_i_rad.abs() >= FRAC_PI_2
+                    || !input_finite(&input)
+                    || !imp.omega_i_rad_s.is_finite() =>
+            {
+                LandingOutcome {
+                    balanced: false,
+                    margin_j: f64::NEG_INFINITY,
+                    omega_i_rad_s: imp.omega_i_rad_s,
+                    theta_i_rad: imp.theta_i_rad,
+                    impulse_n_s: [imp.impulse_x_n_s, imp.impulse_y_n_s],
+                    theta_f_rad: None,
+                    fall: (imp.theta_i_rad.is_finite()).then_some(if imp.theta_i_rad > 0.0 {
+                        Fall::Backward
+                    } else {
+                        Fall::Forward
+                    }),
+                }
+            }
             Some(imp) => {
                 let bal = body.evaluate(settings.rule, imp.theta_i_rad, imp.omega_i_rad_s);
                 LandingOutcome {

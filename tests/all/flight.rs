@@ -790,3 +790,63 @@ fn examples_land_at_the_window_centre() {
         );
     }
 }
+
+/// The landing after a flight keeps the model's domain (docs/model.md §2,
+/// as `model::Touchdown::assess`): an impact that leaves the CM at or below
+/// the ankle (|θi| ≥ π/2) is a fall with margin −∞ in the direction of the
+/// lean, never a margin computed outside the domain. The state is built so:
+/// θ0 = ±1.45 rad rotating at ±20 rad/s turns the body ~0.4 rad further
+/// during the 0.04 s impact (θi well past π/2). Also: the landing settings
+/// obey the problem file's limits (impact 0.005–0.1 s, foot (0, 0.5] m).
+#[test]
+fn landing_after_flight_keeps_the_model_domain() {
+    let f = Flight::new(&paper_body(), &tuck_technique(), G).expect("valid");
+    let (i, r) = f.landing_inertia();
+    for sign in [1.0, -1.0] {
+        let td = TouchdownState {
+            time_s: 1.0,
+            theta0_rad: sign * 1.45,
+            omega0_rad_s: sign * 20.0,
+            icm_kg_m2: i,
+            r_m: r,
+            vx0_m_s: 0.0,
+            vy0_m_s: -5.0,
+            rotation_rad: 0.0,
+            cm_m: [0.0, 0.0],
+        };
+        let out = f.land(&td, &LandingSettings::PAPER);
+        assert!(
+            out.theta_i_rad.abs() >= std::f64::consts::FRAC_PI_2,
+            "{out:?}"
+        );
+        assert_eq!(out.margin_j, f64::NEG_INFINITY);
+        assert!(!out.balanced);
+        let want = if sign > 0.0 {
+            Fall::Backward
+        } else {
+            Fall::Forward
+        };
+        assert_eq!(out.fall, Some(want));
+    }
+    for (set, key) in [
+        (
+            LandingSettings {
+                impact_duration_s: 0.5,
+                ..LandingSettings::PAPER
+            },
+            "model.impact_duration_s",
+        ),
+        (
+            LandingSettings {
+                toe_m: 0.7,
+                ..LandingSettings::PAPER
+            },
+            "body.toe_m",
+        ),
+    ] {
+        match set.validate() {
+            Err(FlightError::Invalid { key: k, .. }) => assert_eq!(k, key),
+            other => panic!("{key}: {other:?}"),
+        }
+    }
+}
