@@ -115,8 +115,9 @@ pub fn rule_of(problem: &Problem, rule: Option<Rule>) -> BalanceRule {
 /// `ω0` must be reachable with `Icm` in `[Imin, Imax]` (paper, "Methods").
 pub fn check_omega0(problem: &Problem, omega0: f64) -> Result<f64, Failure> {
     let (lo, hi) = problem.omega0_range();
-    // Accept the range ends as printed to 12 significant figures.
-    let slack = 1e-12 * hi;
+    // Accept the range ends as printed to 12 significant figures (both
+    // ends are negative for a forward somersault).
+    let slack = 1e-12 * lo.abs().max(hi.abs());
     if !omega0.is_finite() || omega0 < lo - slack || omega0 > hi + slack {
         return Err(usage(anyhow!(
             "{}: flag --omega0 = {}: expected a value in [H/Imax, H/Imin] = [{}, {}] rad/s",

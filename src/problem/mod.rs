@@ -291,6 +291,59 @@ pub mod limits {
     /// (vx0 1.22 against 2.44 m/s); a wider spread is a different skill.
     pub const VELOCITY_SD_M_S: Limit = Limit::closed(0.0, 1.0, "m/s");
 
+    /// `takeoff.cm_height_m`: CM above the landing surface at take-off or
+    /// release, positive; 10 m covers the highest apparatus (a high bar at
+    /// 2.8 m puts the CM about 3.5 m up at release) and trampoline-height
+    /// flights. The paper's release heights are not given; the examples use
+    /// 1.0–2.4 m.
+    pub const TAKEOFF_CM_HEIGHT_M: Limit = Limit::open_below(0.0, 10.0, "m");
+
+    /// `takeoff.vx_m_s`: the touchdown's forward velocity is this one
+    /// (`vx0 = vx`), so the same range as [`VX0_M_S`].
+    pub const TAKEOFF_VX_M_S: Limit = Limit::closed(-10.0, 10.0, "m/s");
+
+    /// `takeoff.vy_m_s`: up positive; at most 15 m/s either way, as
+    /// [`RELEASE_VY_M_S`] (a floor take-off is 4–5 m/s, the paper's
+    /// releases 2.5 and 3.9 m/s).
+    pub const TAKEOFF_VY_M_S: Limit = Limit::closed(-15.0, 15.0, "m/s");
+
+    /// `takeoff.trunk_angle_rad`: an angle from the vertical, so within
+    /// half a turn either way (the flight library's own range).
+    pub const TRUNK_ANGLE_RAD: Limit =
+        Limit::open_below(-std::f64::consts::PI, std::f64::consts::PI, "rad");
+
+    /// `takeoff.somersaults`: full turns before the landing half-turn, a
+    /// whole number; the most performed in gymnastics is 4 (a quadruple on
+    /// the high bar or trampoline), so 5 leaves room.
+    pub const SOMERSAULTS_MAX: u32 = 5;
+
+    /// `technique.tuck_duration_s`, `technique.opening_duration_s`: 0
+    /// (an instantaneous shape change) to 1 s. Tucking and opening take
+    /// 0.1–0.3 s; a whole flight lasts about 1 s (paper: 1.06 and 1.16 s),
+    /// so a 1 s shape change leaves no flight to hold a shape in.
+    pub const SHAPE_CHANGE_S: Limit = Limit::closed(0.0, 1.0, "s");
+
+    /// `technique.open_s` (a number or each end of `[lo, hi]`): s after
+    /// take-off, at most 5 s (a flight rising 30 m lasts 5 s); the real
+    /// lower bound is `tuck_duration_s` (the opening cannot begin before the
+    /// tuck is complete), checked against the file's own value.
+    pub const OPEN_S: Limit = Limit::closed(0.0, 5.0, "s");
+
+    /// `technique.landing_s` (a number or each end of `[lo, hi]`): a point
+    /// of the touchdown line, which runs from `s = 0` to `s = 1`.
+    pub const LANDING_S: Limit = Limit::closed(0.0, 1.0, "");
+
+    /// `uncertainty.takeoff_trunk_angle_rad` (standard deviation): 0.2 rad
+    /// (11°); the take-off lean moves the touchdown lean one for one, and a
+    /// spread of 0.2 rad is several times every landing window (0.05–0.3
+    /// rad), so beyond it no technique sticks reliably and the plan is moot.
+    pub const TRUNK_ANGLE_SD_RAD: Limit = Limit::closed(0.0, 0.2, "rad");
+
+    /// `uncertainty.open_timing_s` (standard deviation of the opening
+    /// time): 50 ms, as [`TIMING_SD_S`]: several times the opening windows
+    /// met (13–37 ms in the examples).
+    pub const OPEN_TIMING_SD_S: Limit = Limit::closed(0.0, 0.05, "s");
+
     /// `[body.shapes]`: at most this many shapes (a stick-figure strip and a
     /// table stay readable).
     pub const SHAPES_MAX: usize = 20;
@@ -359,7 +412,7 @@ impl Gymnast {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Dismount {
     /// Flight angular momentum about the CM, `Hcm` (kg m²/s), positive
-    /// backward. For a problem that gives a range instead, its midpoint (what
+    /// backward, negative for a forward somersault (never 0). For a problem that gives a range instead, its midpoint (what
     /// `window` and `evaluate` use).
     pub angular_momentum_kg_m2_s: f64,
     /// `[lo, hi]` (kg m²/s) when the gymnast may choose how much rotation to
@@ -629,15 +682,17 @@ impl Problem {
             .touchdown_shape(&self.gymnast.radius_curve, icm_kg_m2)
     }
 
-    /// `ω0 = H / Icm` over the touchdown `Icm` range (the nominal `H`).
+    /// `ω0 = H / Icm` over the touchdown `Icm` range (the nominal `H`),
+    /// as `(lo, hi)` with `lo ≤ hi`: `(H/Imax, H/Imin)` for a backward
+    /// somersault, `(H/Imin, H/Imax)` for a forward one (`H < 0`).
     pub fn touchdown_omega0_range(&self) -> (f64, f64) {
         let (ilo, ihi) = self.touchdown_icm_range();
-        let h = self.dismount.angular_momentum_kg_m2_s;
-        (h / ihi, h / ilo)
+        ordered(self.dismount.angular_momentum_kg_m2_s, ilo, ihi)
     }
 
     /// The angular momentum range the planner may choose (a single value
-    /// when the dismount fixes it).
+    /// when the dismount fixes it), `(lo, hi)` with `lo ≤ hi` (both
+    /// negative for a forward somersault).
     pub fn angular_momentum_range(&self) -> (f64, f64) {
         match self.dismount.angular_momentum_range_kg_m2_s {
             Some([lo, hi]) => (lo, hi),
@@ -648,13 +703,24 @@ impl Problem {
         }
     }
 
-    /// `ω0` over `[H/Imax, H/Imin]` (paper, "Methods").
+    /// `ω0` over `[H/Imax, H/Imin]` (paper, "Methods"), as `(lo, hi)` with
+    /// `lo ≤ hi`: for a forward somersault (`H < 0`) `(H/Imin, H/Imax)`.
     pub fn omega0_range(&self) -> (f64, f64) {
-        let h = self.dismount.angular_momentum_kg_m2_s;
-        (
-            h / self.gymnast.inertia_max_kg_m2,
-            h / self.gymnast.inertia_min_kg_m2,
+        ordered(
+            self.dismount.angular_momentum_kg_m2_s,
+            self.gymnast.inertia_min_kg_m2,
+            self.gymnast.inertia_max_kg_m2,
         )
+    }
+}
+
+/// `(H/Imax, H/Imin)` ordered low to high whatever the sign of `H`.
+fn ordered(h: f64, imin: f64, imax: f64) -> (f64, f64) {
+    let (a, b) = (h / imax, h / imin);
+    if a <= b {
+        (a, b)
+    } else {
+        (b, a)
     }
 }
 

@@ -136,7 +136,38 @@ const TOP_KEYS: &[&str] = &[
     "uncertainty",
     "strategy",
     "body",
+    "takeoff",
+    "technique",
 ];
+const TAKEOFF_KEYS: &[&str] = &[
+    "cm_height_m",
+    "vx_m_s",
+    "vy_m_s",
+    "angular_momentum_kg_m2_s",
+    "trunk_angle_rad",
+    "somersaults",
+    "shape",
+];
+const TECHNIQUE_KEYS: &[&str] = &[
+    "flight_shape",
+    "tuck_duration_s",
+    "landing_shape",
+    "landing_s",
+    "open_s",
+    "opening_duration_s",
+];
+/// `[uncertainty]` keys of a flight problem (`angular_momentum_rel` is
+/// shared with the touchdown keys).
+const FLIGHT_UNCERTAINTY_KEYS: &[&str] = &[
+    "takeoff_vx_m_s",
+    "takeoff_vy_m_s",
+    "takeoff_trunk_angle_rad",
+    "open_timing_s",
+    "angular_momentum_rel",
+];
+/// `[uncertainty]` keys the flight determines on a flight problem.
+const TOUCHDOWN_ONLY_UNCERTAINTY_KEYS: &[&str] =
+    &["touchdown_timing_s", "icm_kg_m2", "vx0_m_s", "vy0_m_s"];
 const GYMNAST_KEYS: &[&str] = &[
     "height_m",
     "mass_kg",
@@ -167,6 +198,20 @@ const STRATEGY_KEYS: &[&str] = &["touchdown_icm_range_kg_m2", "touchdown_shapes"
 /// `what in RANGE`, the usual `allowed` text.
 fn within(what: &str, limit: &Limit) -> String {
     format!("{what} in {}", limit.describe())
+}
+
+/// `(nominal, range)`: a number (no range) or `[lo, hi]` (nominal the
+/// midpoint).
+type NumberOrRange = (f64, Option<[f64; 2]>);
+
+/// `[lo, hi]` of one sign, neither 0, `lo <= hi`, both within `h_max` in
+/// magnitude.
+fn same_sign_range(lo: f64, hi: f64, h_max: f64) -> bool {
+    lo <= hi
+        && lo != 0.0
+        && hi != 0.0
+        && lo.signum() == hi.signum()
+        && lo.abs().max(hi.abs()) <= h_max
 }
 
 /// A TOML number (integer or float) as `f64`.
@@ -323,12 +368,31 @@ impl Reader<'_> {
         };
         let g = self.section(top, "gymnast")?;
         let b = self.section(top, "body")?;
-        let d = self.required_section(top, "dismount")?;
+        let flight_tables = self.flight_tables(top, g.is_some(), b.is_some())?;
+        let d = match flight_tables {
+            None => Some(self.required_section(top, "dismount")?),
+            Some(_) => {
+                if let Some(v) = top.get("dismount") {
+                    return Err(self.invalid(
+                        "dismount",
+                        show(v),
+                        "no [dismount] in a problem with [takeoff]: the flight determines the \
+                         touchdown (H, vx0, vy0 come from [takeoff] and the nominal flight, \
+                         docs/model.md §11)",
+                    ));
+                }
+                None
+            }
+        };
         let model = match self.section(top, "model")? {
             Some(m) => self.model(m)?,
             None => ModelSettings::default(),
         };
         let strategy_table = self.section(top, "strategy")?;
+        let default_line = match flight_tables {
+            Some((_, technique)) => self.default_touchdown_line(technique, strategy_table)?,
+            None => None,
+        };
         let (gymnast, body) = match (g, b) {
             (Some(g), None) => {
                 if let Some(t) = strategy_table {
@@ -343,7 +407,7 @@ impl Reader<'_> {
                 (self.gymnast(g)?, None)
             }
             (None, Some(b)) => {
-                let (g, body) = self.body(b, strategy_table)?;
+                let (g, body) = self.body(b, strategy_table, default_line.as_ref())?;
                 (g, Some(body))
             }
             (Some(g), Some(_)) => {
@@ -365,12 +429,27 @@ impl Reader<'_> {
                 ))
             }
         };
-        let dismount = self.dismount(d, &gymnast, model.gravity_m_s2)?;
-        self.impact_turn(&model, &gymnast, &dismount)?;
-        let uncertainty = match self.section(top, "uncertainty")? {
-            Some(u) => self.uncertainty(u, &gymnast)?,
-            None => Uncertainty::default(),
+        let uncertainty_table = self.section(top, "uncertainty")?;
+        let (dismount, flight, uncertainty) = match (d, flight_tables, &body) {
+            (Some(d), _, _) => {
+                let dismount = self.dismount(d, &gymnast, model.gravity_m_s2)?;
+                let uncertainty = match uncertainty_table {
+                    Some(u) => self.uncertainty(u, &gymnast)?,
+                    None => Uncertainty::default(),
+                };
+                (dismount, None, uncertainty)
+            }
+            (None, Some((takeoff, technique)), Some(body)) => {
+                let (fu, uncertainty) = self.flight_uncertainty(uncertainty_table)?;
+                let (flight, dismount) =
+                    self.flight(takeoff, technique, body, &gymnast, &model, fu)?;
+                (dismount, Some(flight), uncertainty)
+            }
+            // flight_tables() requires [body] with [takeoff], and a problem
+            // without [takeoff] has d.
+            _ => return Err(self.missing("dismount", "a table [..] section")),
         };
+        self.impact_turn(&model, &gymnast, &dismount)?;
         let strategy = match strategy_table {
             Some(t) => self.strategy(t, &gymnast)?,
             None => Strategy {
@@ -386,7 +465,7 @@ impl Reader<'_> {
             uncertainty,
             strategy,
             body,
-            flight: None,
+            flight,
         })
     }
 
@@ -520,21 +599,24 @@ impl Reader<'_> {
         let s = "dismount";
         // ω0 = H / Icm is largest at inertia_min.
         let imin = g.inertia_min_kg_m2;
-        let h_limit = Limit::open_below(0.0, limits::OMEGA0_MAX_RAD_S * imin, "kg m²/s");
-        let h_what = format!(
-            "a positive (backward) angular momentum with H / inertia_min_kg_m2 at most {} rad/s, that is",
-            num(limits::OMEGA0_MAX_RAD_S)
-        );
-        let h = self.number(t, s, "angular_momentum_kg_m2_s", &h_what, &h_limit)?;
+        let h_max = limits::OMEGA0_MAX_RAD_S * imin;
+        let h = self.angular_momentum(
+            t,
+            "dismount",
+            "angular_momentum_kg_m2_s",
+            h_max,
+            "inertia_min_kg_m2",
+        )?;
         let range_key = "dismount.angular_momentum_range_kg_m2_s";
         let range = self.pair(
             t,
             range_key,
             "angular_momentum_range_kg_m2_s",
-            |lo, hi| lo > 0.0 && lo <= hi && h_limit.contains(hi),
+            |lo, hi| same_sign_range(lo, hi, h_max),
             &format!(
-                "[lo, hi] in kg m²/s with 0 < lo <= hi <= {} (H / inertia_min_kg_m2 at most {} rad/s)",
-                num(h_limit.hi),
+                "[lo, hi] in kg m²/s of one sign (positive backward, negative forward), non-zero, lo <= hi, \
+                 |lo|, |hi| <= {} (|H| / inertia_min_kg_m2 at most {} rad/s)",
+                num(h_max),
                 num(limits::OMEGA0_MAX_RAD_S)
             ),
         )?;
@@ -612,6 +694,34 @@ impl Reader<'_> {
         })
     }
 
+    /// A non-zero angular momentum (positive backward, negative forward)
+    /// with `|H| <= h_max` (`h_max` = [`limits::OMEGA0_MAX_RAD_S`] × the
+    /// smallest inertia, named `imin_name`).
+    fn angular_momentum(
+        &self,
+        t: &Table,
+        section: &str,
+        key: &str,
+        h_max: f64,
+        imin_name: &str,
+    ) -> Result<Option<f64>, ProblemError> {
+        let dotted = format!("{section}.{key}");
+        let allowed = format!(
+            "a non-zero angular momentum (positive backward, negative a forward somersault) with \
+             |H| / {imin_name} at most {} rad/s, that is |H| in (0, {}] kg m²/s",
+            num(limits::OMEGA0_MAX_RAD_S),
+            num(super::round6(h_max))
+        );
+        let Some(v) = t.get(key) else {
+            return Ok(None);
+        };
+        let x = as_f64(v).ok_or_else(|| self.invalid(&dotted, show(v), &allowed))?;
+        if !x.is_finite() || x == 0.0 || x.abs() > h_max {
+            return Err(self.invalid(&dotted, num(x), &allowed));
+        }
+        Ok(Some(x))
+    }
+
     /// The body's turn during impact at the fastest touchdown rotation,
     /// `(H_max / inertia_min) · impact_duration_s / 2`, at most
     /// [`limits::IMPACT_TURN_MAX_RAD`].
@@ -621,9 +731,12 @@ impl Reader<'_> {
         g: &Gymnast,
         d: &Dismount,
     ) -> Result<(), ProblemError> {
+        // The largest |H| (a forward somersault's range is negative).
         let h_max = d
             .angular_momentum_range_kg_m2_s
-            .map_or(d.angular_momentum_kg_m2_s, |[_, hi]| hi);
+            .map_or(d.angular_momentum_kg_m2_s.abs(), |[lo, hi]| {
+                lo.abs().max(hi.abs())
+            });
         let omega_max = h_max / g.inertia_min_kg_m2;
         let turn = omega_max * model.impact_duration_s / 2.0;
         if turn <= limits::IMPACT_TURN_MAX_RAD {
@@ -667,6 +780,19 @@ impl Reader<'_> {
     }
 
     fn uncertainty(&self, t: &Table, g: &Gymnast) -> Result<Uncertainty, ProblemError> {
+        if let Some((k, v)) = t.iter().find(|(k, _)| {
+            FLIGHT_UNCERTAINTY_KEYS.contains(&k.as_str()) && !UNCERTAINTY_KEYS.contains(&k.as_str())
+        }) {
+            return Err(self.invalid(
+                &format!("uncertainty.{k}"),
+                show(v),
+                &format!(
+                    "a [takeoff] section: this key is the spread of a flight's input, and the problem has no flight \
+                     (without [takeoff] the keys are {})",
+                    UNCERTAINTY_KEYS.join(", ")
+                ),
+            ));
+        }
         self.only(t, "uncertainty.", UNCERTAINTY_KEYS)?;
         let d = Uncertainty::default();
         let s = "uncertainty";
@@ -808,6 +934,7 @@ impl Reader<'_> {
         &self,
         t: &Table,
         strategy: Option<&Table>,
+        default_line: Option<&[String; 2]>,
     ) -> Result<(Gymnast, ProblemBody), ProblemError> {
         use super::body::{BodyModel, NamedShape, TABLE_POINTS};
         use crate::body::{Body, Sex, StadiumSolidFormulas, YeadonMeasurements};
@@ -944,14 +1071,28 @@ impl Reader<'_> {
         let shapes = self.shapes(t)?;
         // strategy.touchdown_shapes: two different names of [body.shapes].
         let names: Vec<&str> = shapes.iter().map(|n| n.name.as_str()).collect();
-        let rule = format!(
+        let mut rule = format!(
             "two different names of [body.shapes] ({}): the touchdown shape varies on the straight line between them",
             names.join(", ")
         );
-        let key = "strategy.touchdown_shapes";
-        let v = strategy
-            .and_then(|st| st.get("touchdown_shapes"))
-            .ok_or_else(|| self.missing(key, &rule))?;
+        let explicit = strategy.and_then(|st| st.get("touchdown_shapes")).cloned();
+        // A flight problem without the key: the line from the flight shape
+        // to the landing shape (docs/model.md §11).
+        let hint = " (without strategy.touchdown_shapes a flight problem's touchdown line runs from \
+                    technique.flight_shape to technique.landing_shape: give strategy.touchdown_shapes)";
+        let (key, v, hint) = match (explicit, default_line) {
+            (Some(v), _) => ("strategy.touchdown_shapes", v, ""),
+            (None, Some([a, b])) => {
+                rule.push_str(hint);
+                (
+                    "technique.landing_shape",
+                    Value::Array(vec![Value::String(a.clone()), Value::String(b.clone())]),
+                    hint,
+                )
+            }
+            (None, None) => return Err(self.missing("strategy.touchdown_shapes", &rule)),
+        };
+        let v = &v;
         let pick: Option<Vec<&NamedShape>> = match v {
             Value::Array(a) if a.len() == 2 => a
                 .iter()
@@ -994,7 +1135,7 @@ impl Reader<'_> {
                 key,
                 show(v),
                 &format!(
-                    "two shapes between which Icm changes strictly monotonically; from `{}` to `{}` it does not (Icm = {} kg m² at s = {} and {} kg m² at s = {}): choose shapes so that Icm only grows (or only shrinks) along the line",
+                    "two shapes between which Icm changes strictly monotonically; from `{}` to `{}` it does not (Icm = {} kg m² at s = {} and {} kg m² at s = {}): choose shapes so that Icm only grows (or only shrinks) along the line{hint}",
                     a.name,
                     b.name,
                     num(super::round6(w[0].1[0])),
@@ -1010,7 +1151,7 @@ impl Reader<'_> {
                 key,
                 show(v),
                 &format!(
-                    "shapes whose ankle-to-CM distance r exceeds toe_m and heel_m (max {}) along the line; r = {} m at s = {} (Icm {})",
+                    "shapes whose ankle-to-CM distance r exceeds toe_m and heel_m (max {}) along the line; r = {} m at s = {} (Icm {}){hint}",
                     num(max_foot),
                     num(super::round6(*r)),
                     num(super::round6(*s_bad)),
@@ -1088,5 +1229,505 @@ impl Reader<'_> {
             });
         }
         Ok(out)
+    }
+}
+
+/// Reading `[takeoff]`, `[technique]` and a flight problem's
+/// `[uncertainty]` (issue 9; docs/model.md §11).
+impl Reader<'_> {
+    /// `[takeoff]` and `[technique]`, both or neither; a flight needs
+    /// `[body]` (the segments and the named shapes).
+    fn flight_tables<'t>(
+        &self,
+        top: &'t Table,
+        has_gymnast: bool,
+        has_body: bool,
+    ) -> Result<Option<(&'t Table, &'t Table)>, ProblemError> {
+        let takeoff = self.section(top, "takeoff")?;
+        let technique = self.section(top, "technique")?;
+        let (takeoff, technique) = match (takeoff, technique) {
+            (None, None) => return Ok(None),
+            (Some(a), Some(b)) => (a, b),
+            (Some(_), None) => {
+                return Err(self.missing(
+                    "technique",
+                    "a table [..] section with the flight's shapes and timing (flight_shape, \
+                     tuck_duration_s, open_s, opening_duration_s, and landing_shape or landing_s), \
+                     since the problem has [takeoff]",
+                ))
+            }
+            (None, Some(t)) => {
+                let key = t
+                    .keys()
+                    .next()
+                    .map_or("technique".to_string(), |k| format!("technique.{k}"));
+                return Err(self.invalid(
+                    &key,
+                    "(given without [takeoff])",
+                    "a [takeoff] section with it: [technique] describes the shapes of a flight, \
+                     and [takeoff] its start (cm_height_m, vx_m_s, vy_m_s, angular_momentum_kg_m2_s, \
+                     trunk_angle_rad, somersaults, shape)",
+                ));
+            }
+        };
+        if !has_body {
+            let why = if has_gymnast {
+                "a [body] section instead of [gymnast]: a flight needs the body's segments and named shapes, which [gymnast]'s inertia range and radius curve do not have"
+            } else {
+                "a [body] section: a flight needs the body's segments and named shapes"
+            };
+            return Err(self.invalid("takeoff", "(a flight)", why));
+        }
+        self.only(takeoff, "takeoff.", TAKEOFF_KEYS)?;
+        self.only(technique, "technique.", TECHNIQUE_KEYS)?;
+        Ok(Some((takeoff, technique)))
+    }
+
+    /// The touchdown line of a flight problem without
+    /// `strategy.touchdown_shapes`: from `technique.flight_shape` to
+    /// `technique.landing_shape`. Without either the landing shape must
+    /// come from a given line (`technique.landing_s`), so the key is then
+    /// required.
+    fn default_touchdown_line(
+        &self,
+        technique: &Table,
+        strategy: Option<&Table>,
+    ) -> Result<Option<[String; 2]>, ProblemError> {
+        if strategy.is_some_and(|s| s.contains_key("touchdown_shapes")) {
+            return Ok(None);
+        }
+        let name = |key: &str| match technique.get(key) {
+            Some(Value::String(s)) => Some(s.clone()),
+            _ => None,
+        };
+        match (name("flight_shape"), name("landing_shape")) {
+            (Some(a), Some(b)) => Ok(Some([a, b])),
+            (_, None) if !technique.contains_key("landing_shape") => Err(self.missing(
+                "technique.landing_shape",
+                "the name of one of [body.shapes]; or strategy.touchdown_shapes, a touchdown line \
+                 to take the landing shape from at technique.landing_s",
+            )),
+            // A missing or non-string name: the flight reader reports it.
+            _ => Ok(None),
+        }
+    }
+
+    /// A `[body.shapes]` name at `section.key`; an unknown name lists them.
+    fn shape_name(
+        &self,
+        t: &Table,
+        section: &str,
+        key: &str,
+        body: &ProblemBody,
+    ) -> Result<Option<(String, crate::body::Shape)>, ProblemError> {
+        let dotted = format!("{section}.{key}");
+        let names: Vec<&str> = body.shapes.iter().map(|n| n.name.as_str()).collect();
+        let rule = format!("the name of one of [body.shapes] ({})", names.join(", "));
+        match t.get(key) {
+            None => Ok(None),
+            Some(Value::String(n)) => body
+                .shapes
+                .iter()
+                .find(|s| &s.name == n)
+                .map(|s| Some((s.name.clone(), s.shape)))
+                .ok_or_else(|| self.invalid(&dotted, show(&t[key]), &rule)),
+            Some(v) => Err(self.invalid(&dotted, show(v), &rule)),
+        }
+    }
+
+    fn required_shape_name(
+        &self,
+        t: &Table,
+        section: &str,
+        key: &str,
+        body: &ProblemBody,
+    ) -> Result<(String, crate::body::Shape), ProblemError> {
+        self.shape_name(t, section, key, body)?.ok_or_else(|| {
+            let names: Vec<&str> = body.shapes.iter().map(|n| n.name.as_str()).collect();
+            self.missing(
+                &format!("{section}.{key}"),
+                &format!("the name of one of [body.shapes] ({})", names.join(", ")),
+            )
+        })
+    }
+
+    /// A number, or `[lo, hi]` with `lo <= hi`, each inside `limit` and
+    /// satisfying `ok`: `(nominal, range)`, the nominal a range's midpoint.
+    #[allow(clippy::too_many_arguments)]
+    fn number_or_range(
+        &self,
+        t: &Table,
+        section: &str,
+        key: &str,
+        what: &str,
+        limit: &Limit,
+        ok: impl Fn(f64) -> bool,
+        extra: &str,
+    ) -> Result<Option<NumberOrRange>, ProblemError> {
+        let dotted = format!("{section}.{key}");
+        let allowed = format!(
+            "{what}: a number, or [lo, hi] with lo <= hi for the planner to choose, each in {}{extra}",
+            limit.describe()
+        );
+        let Some(v) = t.get(key) else {
+            return Ok(None);
+        };
+        let good = |x: f64| x.is_finite() && limit.contains(x) && ok(x);
+        match v {
+            Value::Array(a) => {
+                let p: Option<Vec<f64>> = if a.len() == 2 {
+                    a.iter().map(as_f64).collect()
+                } else {
+                    None
+                };
+                match p {
+                    Some(p) if good(p[0]) && good(p[1]) && p[0] <= p[1] => {
+                        Ok(Some((0.5 * (p[0] + p[1]), Some([p[0], p[1]]))))
+                    }
+                    _ => Err(self.invalid(&dotted, show(v), &allowed)),
+                }
+            }
+            _ => match as_f64(v) {
+                Some(x) if good(x) => Ok(Some((x, None))),
+                Some(x) => Err(self.invalid(&dotted, num(x), &allowed)),
+                None => Err(self.invalid(&dotted, show(v), &allowed)),
+            },
+        }
+    }
+
+    /// A [`crate::flight::FlightError`] as a [`ProblemError`] naming the
+    /// file and the key.
+    fn flight_error(&self, e: crate::flight::FlightError) -> ProblemError {
+        match e {
+            crate::flight::FlightError::Invalid {
+                key,
+                value,
+                allowed,
+            } => self.invalid(key, num(value), &allowed),
+            crate::flight::FlightError::Shape(e) => {
+                self.invalid("technique", "(its shapes)", &format!("valid shapes: {e}"))
+            }
+        }
+    }
+
+    /// `[uncertainty]` of a flight problem: the flight's spreads, and the
+    /// touchdown spreads the older commands read (defaults, with the shared
+    /// `angular_momentum_rel` and `vx0 = vx`'s spread).
+    fn flight_uncertainty(
+        &self,
+        t: Option<&Table>,
+    ) -> Result<(super::FlightUncertainty, Uncertainty), ProblemError> {
+        let d = super::FlightUncertainty::default();
+        let Some(t) = t else {
+            return Ok((d, touchdown_uncertainty_of(&d)));
+        };
+        if let Some((k, v)) = t
+            .iter()
+            .find(|(k, _)| TOUCHDOWN_ONLY_UNCERTAINTY_KEYS.contains(&k.as_str()))
+        {
+            return Err(self.invalid(
+                &format!("uncertainty.{k}"),
+                show(v),
+                &format!(
+                    "no touchdown spread on a problem with [takeoff]: the flight determines the touchdown \
+                     timing, Icm and velocities; give the spread of its inputs instead ({})",
+                    FLIGHT_UNCERTAINTY_KEYS
+                        .iter()
+                        .map(|k| format!("uncertainty.{k}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            ));
+        }
+        self.only(t, "uncertainty.", FLIGHT_UNCERTAINTY_KEYS)?;
+        let s = "uncertainty";
+        let sd = |key: &str, limit: &Limit, default: f64| -> Result<f64, ProblemError> {
+            Ok(self
+                .number(t, s, key, "a standard deviation", limit)?
+                .unwrap_or(default))
+        };
+        let fu = super::FlightUncertainty {
+            vx_m_s: sd("takeoff_vx_m_s", &limits::VELOCITY_SD_M_S, d.vx_m_s)?,
+            vy_m_s: sd("takeoff_vy_m_s", &limits::VELOCITY_SD_M_S, d.vy_m_s)?,
+            angular_momentum_rel: sd(
+                "angular_momentum_rel",
+                &limits::H_SD_REL,
+                d.angular_momentum_rel,
+            )?,
+            trunk_angle_rad: sd(
+                "takeoff_trunk_angle_rad",
+                &limits::TRUNK_ANGLE_SD_RAD,
+                d.trunk_angle_rad,
+            )?,
+            open_s: sd("open_timing_s", &limits::OPEN_TIMING_SD_S, d.open_s)?,
+        };
+        Ok((fu, touchdown_uncertainty_of(&fu)))
+    }
+
+    /// `[takeoff]` and `[technique]` → the flight and the dismount derived
+    /// from its nominal flight (docs/model.md §11).
+    fn flight(
+        &self,
+        takeoff: &Table,
+        technique: &Table,
+        body: &ProblemBody,
+        gymnast: &Gymnast,
+        model: &ModelSettings,
+        uncertainty: super::FlightUncertainty,
+    ) -> Result<(super::ProblemFlight, Dismount), ProblemError> {
+        use super::LandingShape;
+        use crate::flight::{Arrival, Flight, Takeoff};
+        let (to, te) = ("takeoff", "technique");
+        // Shapes.
+        let (takeoff_shape, s_takeoff) = self.required_shape_name(takeoff, to, "shape", body)?;
+        let (flight_shape, s_flight) =
+            self.required_shape_name(technique, te, "flight_shape", body)?;
+        let named_landing = self.shape_name(technique, te, "landing_shape", body)?;
+        let landing = match (named_landing, technique.get("landing_s")) {
+            (Some(_), Some(v)) => return Err(self.invalid(
+                "technique.landing_s",
+                show(v),
+                "either technique.landing_shape (a name) or technique.landing_s (a point of the \
+                     touchdown line strategy.touchdown_shapes), not both",
+            )),
+            (Some((name, _)), None) => LandingShape::Named(name),
+            (None, _) => {
+                // default_touchdown_line() made sure a line was given.
+                let (s, s_range) = self
+                    .number_or_range(
+                        technique,
+                        te,
+                        "landing_s",
+                        "a point s of the touchdown line strategy.touchdown_shapes (0 at its first shape, 1 at its second)",
+                        &limits::LANDING_S,
+                        |_| true,
+                        "",
+                    )?
+                    .unwrap_or((0.5, Some([0.0, 1.0])));
+                LandingShape::Line { s, s_range }
+            }
+        };
+        let landing_shapes: Vec<crate::body::Shape> = match &landing {
+            LandingShape::Named(n) => body
+                .shapes
+                .iter()
+                .filter(|s| &s.name == n)
+                .map(|s| s.shape)
+                .collect(),
+            LandingShape::Line { s, s_range } => {
+                let [a, b] = s_range.unwrap_or([*s, *s]);
+                vec![body.shape_at(a), body.shape_at(b)]
+            }
+        };
+        // Durations.
+        let duration = |key: &str| {
+            self.required(
+                technique,
+                te,
+                key,
+                "a duration (0 is an instantaneous shape change)",
+                &limits::SHAPE_CHANGE_S,
+            )
+        };
+        let tuck_duration_s = duration("tuck_duration_s")?;
+        let opening_duration_s = duration("opening_duration_s")?;
+        // Take-off numbers.
+        let cm_height_m = self.required(
+            takeoff,
+            to,
+            "cm_height_m",
+            "a CM height above the landing surface",
+            &limits::TAKEOFF_CM_HEIGHT_M,
+        )?;
+        let vx_m_s = self.required(
+            takeoff,
+            to,
+            "vx_m_s",
+            "a velocity (forward positive)",
+            &limits::TAKEOFF_VX_M_S,
+        )?;
+        let vy_m_s = self.required(
+            takeoff,
+            to,
+            "vy_m_s",
+            "a velocity (up positive)",
+            &limits::TAKEOFF_VY_M_S,
+        )?;
+        let trunk_angle_rad = self.required(
+            takeoff,
+            to,
+            "trunk_angle_rad",
+            "a trunk angle from the vertical (positive leaning backward)",
+            &limits::TRUNK_ANGLE_RAD,
+        )?;
+        let turns_rule = format!(
+            "a whole number of full turns before the landing half-turn, 1 to {}",
+            limits::SOMERSAULTS_MAX
+        );
+        let somersaults = match takeoff.get("somersaults") {
+            Some(Value::Integer(n)) if (1..=i64::from(limits::SOMERSAULTS_MAX)).contains(n) => {
+                *n as u32
+            }
+            Some(v) => return Err(self.invalid("takeoff.somersaults", show(v), &turns_rule)),
+            None => return Err(self.missing("takeoff.somersaults", &turns_rule)),
+        };
+        // H: |H| / (the tightest shape of the flight) at most OMEGA0_MAX.
+        let tightest = [s_takeoff, s_flight]
+            .iter()
+            .chain(landing_shapes.iter())
+            .map(|s| body.body.evaluate(s).icm_kg_m2)
+            .fold(gymnast.inertia_min_kg_m2, f64::min);
+        let h_max = limits::OMEGA0_MAX_RAD_S * tightest;
+        let h_key = "angular_momentum_kg_m2_s";
+        let h_rule = format!(
+            "a non-zero angular momentum (positive backward, negative a forward somersault), or [lo, hi] of one \
+             sign with lo <= hi, |H| at most {} kg m²/s ({} rad/s at the tightest Icm of the flight's and the \
+             touchdown line's shapes, {} kg m²)",
+            num(super::round6(h_max)),
+            num(limits::OMEGA0_MAX_RAD_S),
+            num(super::round6(tightest))
+        );
+        let (h, h_range) = match takeoff.get(h_key) {
+            None => return Err(self.missing("takeoff.angular_momentum_kg_m2_s", &h_rule)),
+            Some(v @ Value::Array(a)) => {
+                let p: Option<Vec<f64>> = if a.len() == 2 {
+                    a.iter().map(as_f64).collect()
+                } else {
+                    None
+                };
+                match p {
+                    Some(p)
+                        if p.iter().all(|x| x.is_finite())
+                            && same_sign_range(p[0], p[1], h_max) =>
+                    {
+                        (0.5 * (p[0] + p[1]), Some([p[0], p[1]]))
+                    }
+                    _ => {
+                        return Err(self.invalid(
+                            "takeoff.angular_momentum_kg_m2_s",
+                            show(v),
+                            &h_rule,
+                        ))
+                    }
+                }
+            }
+            Some(_) => {
+                let h = self
+                    .angular_momentum(takeoff, to, h_key, h_max, "Icm of the tightest shape")?
+                    .unwrap_or(f64::NAN);
+                (h, None)
+            }
+        };
+        // The opening.
+        let tuck_note = format!(
+            "; not before the tuck is complete (technique.tuck_duration_s = {} s)",
+            num(tuck_duration_s)
+        );
+        let (open_s, open_range_s) = self
+            .number_or_range(
+                technique,
+                te,
+                "open_s",
+                "an opening time (s after take-off)",
+                &limits::OPEN_S,
+                |x| x >= tuck_duration_s,
+                &tuck_note,
+            )?
+            .ok_or_else(|| {
+                self.missing(
+                    "technique.open_s",
+                    &format!(
+                        "an opening time (s after take-off), or [lo, hi] for the planner, in {}{tuck_note}",
+                        limits::OPEN_S.describe()
+                    ),
+                )
+            })?;
+        let takeoff_state = Takeoff {
+            cm_height_m,
+            vx_m_s,
+            vy_m_s,
+            angular_momentum_kg_m2_s: h,
+            trunk_angle_rad,
+            somersaults,
+        };
+        takeoff_state.validate().map_err(|e| self.flight_error(e))?;
+        let pf = super::ProblemFlight {
+            takeoff: takeoff_state,
+            angular_momentum_range_kg_m2_s: h_range,
+            takeoff_shape,
+            flight_shape,
+            tuck_duration_s,
+            opening_duration_s,
+            landing,
+            open_s,
+            open_range_s,
+            uncertainty,
+        };
+        let tech = pf.technique(body, None).ok_or_else(|| {
+            self.invalid("technique", "(its shapes)", "shape names of [body.shapes]")
+        })?;
+        tech.validate().map_err(|e| self.flight_error(e))?;
+        let flight =
+            Flight::new(&body.body, &tech, model.gravity_m_s2).map_err(|e| self.flight_error(e))?;
+        for o in open_range_s.unwrap_or([open_s, open_s]) {
+            flight.check_open_s(o).map_err(|e| self.flight_error(e))?;
+        }
+        // The dismount of the nominal flight (docs/model.md §11).
+        let g = model.gravity_m_s2;
+        let vy0 = match flight.fly_unchecked(&takeoff_state, open_s) {
+            Arrival::Touchdown(td) => td.vy0_m_s,
+            Arrival::NoLanding(_) => {
+                // The CM falling to the landing shape's standing CM height
+                // (ankle height + r, the CM above the ankle).
+                let (_, r) = flight.landing_inertia();
+                let stand = body.body.ankle_height_m() + r;
+                let disc = vy_m_s * vy_m_s + 2.0 * g * (cm_height_m - stand);
+                if disc <= 0.0 {
+                    return Err(self.invalid(
+                        "takeoff.vy_m_s",
+                        num(vy_m_s),
+                        &format!(
+                            "a take-off whose CM rises to the landing shape's standing CM height {} m \
+                             (from takeoff.cm_height_m = {} m it peaks at {} m): the flight cannot come \
+                             down onto the feet",
+                            num(super::round6(stand)),
+                            num(cm_height_m),
+                            num(super::round6(cm_height_m + vy_m_s.max(0.0).powi(2) / (2.0 * g)))
+                        ),
+                    ));
+                }
+                -disc.sqrt()
+            }
+        };
+        if !limits::VY0_M_S.contains(vy0) {
+            return Err(self.invalid(
+                "takeoff.vy_m_s",
+                num(vy_m_s),
+                &format!(
+                    "a take-off whose nominal touchdown velocity vy0 = vy - g t lies in {} (here {})",
+                    limits::VY0_M_S.describe(),
+                    num(super::round6(vy0))
+                ),
+            ));
+        }
+        let dismount = Dismount {
+            angular_momentum_kg_m2_s: h,
+            angular_momentum_range_kg_m2_s: h_range,
+            vx0_m_s: vx_m_s,
+            vy0_m_s: vy0,
+            release: None,
+        };
+        Ok((pf, dismount))
+    }
+}
+
+/// The touchdown spreads of a flight problem (for the commands that read
+/// [`Uncertainty`]): the defaults, with the shared `angular_momentum_rel`
+/// and `vx0`'s spread that of the take-off `vx` (`vx0 = vx`).
+fn touchdown_uncertainty_of(f: &super::FlightUncertainty) -> Uncertainty {
+    Uncertainty {
+        angular_momentum_rel: f.angular_momentum_rel,
+        vx0_m_s: f.vx_m_s,
+        ..Uncertainty::default()
     }
 }

@@ -1,0 +1,581 @@
+//! Flight problems (`[takeoff]`/`[technique]`, issue 9) through the reader
+//! and the command line: every bad key exits 2 naming the file and the key,
+//! the four `problems/flight/` examples load, forward somersaults (H < 0)
+//! mirror backward ones at the problem and window level, and `landing
+//! flight`.
+
+use std::path::{Path, PathBuf};
+
+use landing::flight::Arrival;
+use landing::model::Touchdown;
+use landing::window::{self, WindowSettings};
+use landing::{BalanceRule, Problem};
+
+use crate::common::{landing, stderr_with};
+
+const EXAMPLES: [&str; 4] = [
+    "bar-double-layout",
+    "beam-back-tuck",
+    "floor-double-back-tuck",
+    "floor-front-tuck",
+];
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn example_path(name: &str) -> PathBuf {
+    root().join("problems/flight").join(format!("{name}.toml"))
+}
+
+fn example_text(name: &str) -> String {
+    std::fs::read_to_string(example_path(name)).expect("example")
+}
+
+/// `text` with the first `from` replaced by `to` (which must be there).
+fn edit(text: &str, from: &str, to: &str) -> String {
+    assert!(text.contains(from), "fixture lacks {from:?}");
+    text.replacen(from, to, 1)
+}
+
+/// Writes `text` to a problem file in `dir`, runs `landing window` on it
+/// and requires exit 2 with a message naming the file and `key`, and
+/// containing each of `also`.
+fn rejects(dir: &Path, text: &str, key: &str, also: &[&str]) {
+    let path = dir.join("bad.toml");
+    std::fs::write(&path, text).expect("write");
+    let err = stderr_with(landing().arg("window").arg(&path), 2);
+    let shown = path.display().to_string();
+    assert!(err.contains(&shown), "no file in: {err}");
+    assert!(err.contains(&format!("`{key}`")), "no key {key} in: {err}");
+    for a in also {
+        assert!(err.contains(a), "no {a:?} in: {err}");
+    }
+}
+
+#[test]
+fn every_example_loads_with_its_flight() {
+    for name in EXAMPLES {
+        let p = Problem::load(example_path(name).to_str().expect("utf-8")).expect(name);
+        let f = p.flight.as_ref().expect("a flight");
+        assert!(p.body.is_some(), "{name}");
+        // Each gives an open_s range for the planner, nominal its midpoint.
+        let [lo, hi] = f.open_range_s.expect("an open_s range");
+        assert_eq!(f.open_s, 0.5 * (lo + hi), "{name}");
+        // The dismount is the nominal flight's (docs/model.md §11): same H,
+        // vx0 = vx, vy0 the touchdown's vy − g t.
+        let flight = p.flight_at(None).expect("flight").expect("valid");
+        let td = match flight.fly(&f.takeoff, f.open_s).expect("valid") {
+            Arrival::Touchdown(td) => td,
+            Arrival::NoLanding(n) => panic!("{name}: nominal flight does not land: {n:?}"),
+        };
+        assert_eq!(
+            p.dismount.angular_momentum_kg_m2_s,
+            f.takeoff.angular_momentum_kg_m2_s
+        );
+        assert_eq!(p.dismount.vx0_m_s, f.takeoff.vx_m_s);
+        assert_eq!(p.dismount.vy0_m_s, td.vy0_m_s);
+        assert_eq!(p.dismount.vy0_m_s, f.takeoff.vy_m_s - 9.81 * td.time_s);
+        // Default flight spreads; the touchdown ones follow (H shared, vx0 = vx).
+        assert_eq!(
+            f.uncertainty,
+            landing::problem::FlightUncertainty::default()
+        );
+        assert_eq!(
+            p.uncertainty.angular_momentum_rel,
+            f.uncertainty.angular_momentum_rel
+        );
+        // The landing shape is an end of the touchdown line: the touchdown
+        // Icm lies in the window/plan range, so `evaluate` takes it.
+        let (imin, imax) = (p.gymnast.inertia_min_kg_m2, p.gymnast.inertia_max_kg_m2);
+        assert!(td.icm_kg_m2 == imin || td.icm_kg_m2 == imax, "{name}");
+        // The forward example is the one with H < 0.
+        assert_eq!(
+            f.takeoff.angular_momentum_kg_m2_s < 0.0,
+            name == "floor-front-tuck"
+        );
+    }
+}
+
+#[test]
+fn flight_keys_read_as_documented() {
+    let base = example_text("floor-double-back-tuck");
+    // H as a range (same sign): nominal the midpoint.
+    let t = edit(
+        &base,
+        "angular_momentum_kg_m2_s = 73.3",
+        "angular_momentum_kg_m2_s = [70, 76]",
+    );
+    let p = Problem::from_toml_str(&t, "x.toml").expect("valid");
+    let f = p.flight.expect("flight");
+    assert_eq!(f.takeoff.angular_momentum_kg_m2_s, 73.0);
+    assert_eq!(f.angular_momentum_range_kg_m2_s, Some([70.0, 76.0]));
+    assert_eq!(
+        p.dismount.angular_momentum_range_kg_m2_s,
+        Some([70.0, 76.0])
+    );
+    assert_eq!(f.angular_momentum_range(), [70.0, 76.0]);
+    // open_s a number.
+    let t = edit(&base, "open_s = [0.57, 0.67]", "open_s = 0.61");
+    let f = Problem::from_toml_str(&t, "x.toml")
+        .expect("valid")
+        .flight
+        .expect("flight");
+    assert_eq!((f.open_s, f.open_range_s), (0.61, None));
+    // The landing shape from the touchdown line: default s in [0, 1].
+    let t = edit(&base, "landing_shape = \"layout\"", "");
+    let f = Problem::from_toml_str(&t, "x.toml")
+        .expect("valid")
+        .flight
+        .expect("flight");
+    assert_eq!(
+        f.landing,
+        landing::problem::LandingShape::Line {
+            s: 0.5,
+            s_range: Some([0.0, 1.0])
+        }
+    );
+    let t = edit(&base, "landing_shape = \"layout\"", "landing_s = 1");
+    let f = Problem::from_toml_str(&t, "x.toml")
+        .expect("valid")
+        .flight
+        .expect("flight");
+    assert_eq!(
+        f.landing,
+        landing::problem::LandingShape::Line {
+            s: 1.0,
+            s_range: None
+        }
+    );
+    // Flight spreads.
+    let t = format!(
+        "{base}\n[uncertainty]\ntakeoff_vx_m_s = 0.1\ntakeoff_vy_m_s = 0.2\ntakeoff_trunk_angle_rad = 0.03\nopen_timing_s = 0.02\nangular_momentum_rel = 0.04\n"
+    );
+    let p = Problem::from_toml_str(&t, "x.toml").expect("valid");
+    let u = p.flight.expect("flight").uncertainty;
+    assert_eq!(u.sigmas(), [0.1, 0.2, 0.04, 0.03, 0.02]);
+    assert_eq!(p.uncertainty.angular_momentum_rel, 0.04);
+    assert_eq!(p.uncertainty.vx0_m_s, 0.1);
+    // Without [strategy] the touchdown line defaults to flight shape →
+    // landing shape; tuck → layout is not monotone in Icm, and the message
+    // says to give the line.
+    let no_line: String = base
+        .lines()
+        .filter(|l| !l.starts_with("[strategy]") && !l.starts_with("touchdown_shapes"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let e = Problem::from_toml_str(&no_line, "x.toml").expect_err("tuck → layout");
+    assert!(e.to_string().contains("technique.landing_shape"), "{e}");
+    assert!(e.to_string().contains("strategy.touchdown_shapes"), "{e}");
+    // ... and a monotone pair (pike → layout) is taken.
+    let t = edit(
+        &no_line,
+        "flight_shape = \"tuck\"",
+        "flight_shape = \"pike\"",
+    );
+    let p = Problem::from_toml_str(&t, "x.toml").expect("pike → layout line");
+    assert_eq!(
+        p.body.expect("body").touchdown_names,
+        ["pike".to_string(), "layout".to_string()]
+    );
+}
+
+#[test]
+fn bad_flight_keys_exit_2_naming_file_and_key() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let d = dir.path();
+    let base = example_text("floor-double-back-tuck");
+    let r = |text: &str, key: &str, also: &[&str]| rejects(d, text, key, also);
+    let e = |from: &str, to: &str| edit(&base, from, to);
+    // Durations.
+    r(
+        &e("tuck_duration_s = 0.15", "tuck_duration_s = -0.1"),
+        "technique.tuck_duration_s",
+        &["[0, 1] s"],
+    );
+    r(
+        &e("opening_duration_s = 0.15", "opening_duration_s = -0.15"),
+        "technique.opening_duration_s",
+        &["[0, 1] s"],
+    );
+    r(
+        &e("tuck_duration_s = 0.15", "tuck_duration_s = \"fast\""),
+        "technique.tuck_duration_s",
+        &[],
+    );
+    // open_s: before the tuck is complete, reversed range, not a number.
+    r(
+        &e("open_s = [0.57, 0.67]", "open_s = 0.1"),
+        "technique.open_s",
+        &["tuck_duration_s = 0.15"],
+    );
+    r(
+        &e("open_s = [0.57, 0.67]", "open_s = [0.1, 0.67]"),
+        "technique.open_s",
+        &["tuck"],
+    );
+    r(
+        &e("open_s = [0.57, 0.67]", "open_s = [0.67, 0.57]"),
+        "technique.open_s",
+        &["lo <= hi"],
+    );
+    r(
+        &e("open_s = [0.57, 0.67]", "open_s = 9"),
+        "technique.open_s",
+        &["[0, 5] s"],
+    );
+    r(&e("open_s = [0.57, 0.67]", ""), "technique.open_s", &[]);
+    // Shape names: unknown names list the known ones.
+    r(
+        &e("flight_shape = \"tuck\"", "flight_shape = \"tuk\""),
+        "technique.flight_shape",
+        &["arms_up", "tuck", "layout", "pike"],
+    );
+    r(
+        &e("shape = \"arms_up\"", "shape = \"armsup\""),
+        "takeoff.shape",
+        &["arms_up"],
+    );
+    r(
+        &e("landing_shape = \"layout\"", "landing_shape = \"nope\""),
+        "technique.landing_shape",
+        &["layout"],
+    );
+    r(
+        &e("landing_shape = \"layout\"", "landing_shape = 3"),
+        "technique.landing_shape",
+        &[],
+    );
+    r(
+        &e(
+            "landing_shape = \"layout\"",
+            "landing_shape = \"layout\"\nlanding_s = 0.5",
+        ),
+        "technique.landing_s",
+        &["not both"],
+    );
+    r(
+        &e("landing_shape = \"layout\"", "landing_s = 1.5"),
+        "technique.landing_s",
+        &["[0, 1]"],
+    );
+    r(
+        &e("flight_shape = \"tuck\"", ""),
+        "technique.flight_shape",
+        &[],
+    );
+    // Take-off numbers.
+    r(
+        &e(
+            "angular_momentum_kg_m2_s = 73.3",
+            "angular_momentum_kg_m2_s = 0",
+        ),
+        "takeoff.angular_momentum_kg_m2_s",
+        &["non-zero"],
+    );
+    r(
+        &e(
+            "angular_momentum_kg_m2_s = 73.3",
+            "angular_momentum_kg_m2_s = [-50, 60]",
+        ),
+        "takeoff.angular_momentum_kg_m2_s",
+        &["one sign"],
+    );
+    r(
+        &e(
+            "angular_momentum_kg_m2_s = 73.3",
+            "angular_momentum_kg_m2_s = 5000",
+        ),
+        "takeoff.angular_momentum_kg_m2_s",
+        &["rad/s"],
+    );
+    r(
+        &e("angular_momentum_kg_m2_s = 73.3", ""),
+        "takeoff.angular_momentum_kg_m2_s",
+        &[],
+    );
+    r(
+        &e("somersaults = 2", "somersaults = 2.5"),
+        "takeoff.somersaults",
+        &["whole number"],
+    );
+    r(
+        &e("somersaults = 2", "somersaults = 0"),
+        "takeoff.somersaults",
+        &["1 to 5"],
+    );
+    r(
+        &e("somersaults = 2", "somersaults = 9"),
+        "takeoff.somersaults",
+        &["1 to 5"],
+    );
+    r(
+        &e("trunk_angle_rad = 0.345", "trunk_angle_rad = 4"),
+        "takeoff.trunk_angle_rad",
+        &["rad"],
+    );
+    r(
+        &e("cm_height_m = 1.05", "cm_height_m = 0"),
+        "takeoff.cm_height_m",
+        &["(0, 10] m"],
+    );
+    r(
+        &e("vx_m_s = 0.6", "vx_m_s = 30"),
+        "takeoff.vx_m_s",
+        &["[-10, 10] m/s"],
+    );
+    r(
+        &e("vy_m_s = 4.6", "vy_m_s = -20"),
+        "takeoff.vy_m_s",
+        &["[-15, 15] m/s"],
+    );
+    // A take-off that can never come down onto the feet.
+    r(
+        e("cm_height_m = 1.05", "cm_height_m = 0.3")
+            .replacen("vy_m_s = 4.6", "vy_m_s = -1", 1)
+            .as_str(),
+        "takeoff.vy_m_s",
+        &["standing CM height"],
+    );
+    r(
+        &e("[takeoff]", "[takeoff]\nspin = 1"),
+        "takeoff.spin",
+        &["cm_height_m"],
+    );
+    r(
+        &e("[technique]", "[technique]\nopen_at = 1"),
+        "technique.open_at",
+        &["opening_duration_s"],
+    );
+    // Sections.
+    r(
+        &format!("{base}\n[dismount]\nvx0_m_s = 1\n"),
+        "dismount",
+        &["[takeoff]"],
+    );
+    let no_technique: String = base
+        .lines()
+        .filter(|l| {
+            ![
+                "[technique]",
+                "flight_shape",
+                "tuck_duration_s",
+                "landing_shape",
+                "open_s",
+                "opening_duration_s",
+            ]
+            .iter()
+            .any(|k| l.starts_with(k))
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    r(&no_technique, "technique", &["flight_shape"]);
+    // No touchdown line and no landing shape.
+    let no_line: String = base
+        .lines()
+        .filter(|l| {
+            !l.starts_with("[strategy]")
+                && !l.starts_with("touchdown_shapes")
+                && !l.starts_with("landing_shape")
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    r(
+        &no_line,
+        "technique.landing_shape",
+        &["strategy.touchdown_shapes"],
+    );
+    // Uncertainty: touchdown keys on a flight problem name the flight keys.
+    for k in ["touchdown_timing_s", "icm_kg_m2", "vx0_m_s", "vy0_m_s"] {
+        r(
+            &format!("{base}\n[uncertainty]\n{k} = 0.01\n"),
+            &format!("uncertainty.{k}"),
+            &["open_timing_s", "takeoff_trunk_angle_rad", "takeoff_vx_m_s"],
+        );
+    }
+    r(
+        &format!("{base}\n[uncertainty]\nopen_timing_s = 0.5\n"),
+        "uncertainty.open_timing_s",
+        &["[0, 0.05] s"],
+    );
+    r(
+        &format!("{base}\n[uncertainty]\ntakeoff_trunk_angle_rad = 1\n"),
+        "uncertainty.takeoff_trunk_angle_rad",
+        &["[0, 0.2] rad"],
+    );
+    r(
+        &format!("{base}\n[uncertainty]\ntakeoff_vy_m_s = -1\n"),
+        "uncertainty.takeoff_vy_m_s",
+        &["[0, 1] m/s"],
+    );
+    // Flight keys without a flight.
+    let gymnast =
+        std::fs::read_to_string(root().join("problems/paper-gymnast.toml")).expect("text");
+    for k in [
+        "takeoff_vx_m_s",
+        "takeoff_vy_m_s",
+        "takeoff_trunk_angle_rad",
+        "open_timing_s",
+    ] {
+        r(
+            &format!("{gymnast}\n[uncertainty]\n{k} = 0.01\n"),
+            &format!("uncertainty.{k}"),
+            &["[takeoff]"],
+        );
+    }
+    // [takeoff] on a [gymnast] problem; [technique] without [takeoff].
+    let paper = std::fs::read_to_string(root().join("problems/paper-double.toml")).expect("text");
+    let flight_part =
+        &base[base.find("[takeoff]").expect("takeoff")..base.find("[body]").expect("body")];
+    let no_dismount: String = paper
+        .lines()
+        .filter(|l| {
+            !l.starts_with("[dismount]")
+                && !l.starts_with("angular_momentum")
+                && !l.starts_with("vx0")
+                && !l.starts_with("vy0")
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    r(
+        &format!("{no_dismount}\n{flight_part}"),
+        "takeoff",
+        &["[body]"],
+    );
+    let technique_only =
+        &base[base.find("[technique]").expect("technique")..base.find("[body]").expect("body")];
+    r(
+        &format!("{gymnast}\n{technique_only}"),
+        "technique.flight_shape",
+        &["[takeoff]"],
+    );
+}
+
+/// The mirror image of a problem file: `H`, `vx0` negated, toe and heel
+/// swapped (the forward somersault of the same gymnast facing the other
+/// way; issue 9, "Forward somersaults").
+fn mirrored_paper_double() -> (Problem, Problem) {
+    let text = std::fs::read_to_string(root().join("problems/paper-double.toml")).expect("text");
+    let m = edit(
+        &text,
+        "angular_momentum_kg_m2_s = 123.67",
+        "angular_momentum_kg_m2_s = -123.67",
+    );
+    let m = edit(&m, "vx0_m_s = 2.44", "vx0_m_s = -2.44");
+    let m = edit(&m, "toe_m = 0.19", "toe_m = 0.05");
+    let m = edit(&m, "heel_m = 0.05", "heel_m = 0.19");
+    (
+        Problem::from_toml_str(&text, "backward.toml").expect("backward"),
+        Problem::from_toml_str(&m, "forward.toml").expect("forward"),
+    )
+}
+
+/// Mirror property at the problem and window level: the forward problem's
+/// windows at `−ω0` are the backward ones at `ω0` negated and reversed,
+/// edges to 1e-12 rad (the windows' edge tolerance: each edge is bracketed
+/// to 1e-12 rad, and the grid of θ0 is the same symmetric grid), and every
+/// margin at `(−θ0, −ω0)` equals the one at `(θ0, ω0)` to 1e-12 relative
+/// (the impact and balance equations are odd in the angles and rates: only
+/// rounding differs).
+#[test]
+fn forward_problem_mirrors_the_backward_one() {
+    let (back, fwd) = mirrored_paper_double();
+    let (blo, bhi) = back.omega0_range();
+    let (flo, fhi) = fwd.omega0_range();
+    assert!(flo < fhi && fhi < 0.0);
+    assert_eq!((flo, fhi), (-bhi, -blo));
+    assert_eq!(fwd.touchdown_omega0_range(), (-bhi, -blo));
+    assert_eq!(fwd.angular_momentum_range(), (-123.67, -123.67));
+    let rule = BalanceRule::Capture;
+    let settings = WindowSettings::default();
+    let n = 9;
+    let bb = window::band(&back, rule, n, &settings);
+    let fb = window::band(&fwd, rule, n, &settings);
+    assert_eq!(bb.len(), n);
+    let mut edges = 0;
+    for (k, b) in bb.iter().enumerate() {
+        let f = &fb[n - 1 - k];
+        approx::assert_relative_eq!(f.omega0_rad_s, -b.omega0_rad_s, max_relative = 1e-15);
+        assert_eq!(
+            f.intervals.len(),
+            b.intervals.len(),
+            "ω0 = {}",
+            b.omega0_rad_s
+        );
+        assert!(!b.intervals.is_empty());
+        for (fi, bi) in f.intervals.iter().zip(b.intervals.iter().rev()) {
+            assert!(
+                (fi.theta0_min_rad + bi.theta0_max_rad).abs() <= 1e-12,
+                "{fi:?} {bi:?}"
+            );
+            assert!(
+                (fi.theta0_max_rad + bi.theta0_min_rad).abs() <= 1e-12,
+                "{fi:?} {bi:?}"
+            );
+            edges += 2;
+        }
+        // One window at a time (the full scan) as well as the band.
+        let bw = window::window(
+            &Touchdown::from_omega0(&back, rule, b.omega0_rad_s),
+            &settings,
+        );
+        let fw = window::window(
+            &Touchdown::from_omega0(&fwd, rule, -b.omega0_rad_s),
+            &settings,
+        );
+        for (fi, bi) in fw.intervals.iter().zip(bw.intervals.iter().rev()) {
+            assert!((fi.theta0_min_rad + bi.theta0_max_rad).abs() <= 1e-12);
+            assert!((fi.theta0_max_rad + bi.theta0_min_rad).abs() <= 1e-12);
+        }
+        // Margins on a θ0 grid through and around the window.
+        let tb = Touchdown::from_omega0(&back, rule, b.omega0_rad_s);
+        let tf = Touchdown::from_omega0(&fwd, rule, -b.omega0_rad_s);
+        for j in 0..=40 {
+            let theta0 = -0.6 + 0.8 * j as f64 / 40.0;
+            let eb = tb.evaluate(theta0).expect("impact root");
+            let ef = tf.evaluate(-theta0).expect("impact root");
+            assert_eq!(eb.balanced, ef.balanced, "θ0 = {theta0}");
+            if eb.margin_j.is_finite() {
+                approx::assert_relative_eq!(
+                    ef.margin_j,
+                    eb.margin_j,
+                    max_relative = 1e-12,
+                    epsilon = 1e-12
+                );
+            } else {
+                assert_eq!(ef.margin_j, eb.margin_j);
+            }
+        }
+    }
+    assert!(edges >= 2 * n);
+}
+
+/// A forward flight problem works through `window` and `evaluate`: its
+/// nominal touchdown (solved to land at the window centre) balances, and
+/// lies inside the window of its ω0.
+#[test]
+fn forward_flight_problem_windows_and_evaluates() {
+    let p =
+        Problem::load(example_path("floor-front-tuck").to_str().expect("utf-8")).expect("loads");
+    let f = p.flight.as_ref().expect("flight");
+    assert!(p.dismount.angular_momentum_kg_m2_s < 0.0);
+    let flight = p.flight_at(None).expect("flight").expect("valid");
+    let Arrival::Touchdown(td) = flight.fly(&f.takeoff, f.open_s).expect("valid") else {
+        panic!("lands");
+    };
+    assert!(td.omega0_rad_s < 0.0);
+    let rule = p.model.balance_rule;
+    let t = Touchdown::from_omega0(&p, rule, td.omega0_rad_s);
+    let e = t.evaluate(td.theta0_rad).expect("impact root");
+    assert!(e.balanced, "{e:?}");
+    let w = window::window(&t, &WindowSettings::default());
+    assert!(w
+        .intervals
+        .iter()
+        .any(|i| i.theta0_min_rad < td.theta0_rad && td.theta0_rad < i.theta0_max_rad));
+    // The band over the (ordered, negative) ω0 range has windows.
+    let band = window::band(&p, rule, 5, &WindowSettings::default());
+    assert!(band
+        .iter()
+        .all(|w| !w.intervals.is_empty() && w.omega0_rad_s < 0.0));
+}
