@@ -159,9 +159,10 @@ impl Window {
     }
 
     /// Time the rotating body spends in balanceable orientations,
-    /// width / ω0 (s) (paper, Fig. 9).
+    /// width / |ω0| (s) (paper, Fig. 9): positive for a forward somersault
+    /// (`ω0 < 0`) too.
     pub fn time_in_window_s(&self) -> f64 {
-        self.width_rad() / self.omega0_rad_s
+        self.width_rad() / self.omega0_rad_s.abs()
     }
 
     /// The widest interval, if any.

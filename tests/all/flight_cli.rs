@@ -514,6 +514,14 @@ fn forward_problem_mirrors_the_backward_one() {
             );
             edges += 2;
         }
+        // Time in window is width / |ω0| (paper, Fig. 9): the same, and
+        // positive, for the forward somersault.
+        assert!(b.time_in_window_s() > 0.0);
+        approx::assert_relative_eq!(
+            f.time_in_window_s(),
+            b.time_in_window_s(),
+            max_relative = 1e-10
+        );
         // One window at a time (the full scan) as well as the band.
         let bw = window::window(
             &Touchdown::from_omega0(&back, rule, b.omega0_rad_s),
