@@ -4,7 +4,7 @@
 //!
 //! Imports go one way: this module declares the commands and dispatches to
 //! them; each command (`evaluate`, `window`, `plan`, `compare`, `report`,
-//! `reproduce`, `body`) uses the shared helpers below it (`failure`, `flags`, `io`,
+//! `reproduce`, `body`, `flight`) uses the shared helpers below it (`failure`, `flags`, `io`,
 //! `isolate`) and never this module or another command.
 
 mod body;
@@ -12,6 +12,7 @@ mod compare;
 mod evaluate;
 mod failure;
 mod flags;
+mod flight;
 mod io;
 mod plan;
 mod report;
@@ -53,6 +54,9 @@ enum Command {
     Report(report::Args),
     /// A problem's segmental body: its shapes (Icm, r) and segments.
     Body(body::Args),
+    /// Fly a flight problem ([takeoff], [technique]) to touchdown: the
+    /// touchdown state, its landing, and the opening window.
+    Flight(flight::Args),
 }
 
 /// Run one parsed command line.
@@ -65,5 +69,6 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Compare(a) => compare::run(a),
         Command::Report(a) => report::run(a),
         Command::Body(a) => body::run(a),
+        Command::Flight(a) => flight::run(a),
     }
 }

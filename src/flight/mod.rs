@@ -94,6 +94,7 @@
 #![warn(missing_docs)]
 
 pub mod figure;
+pub mod summary;
 
 mod cheb;
 mod error;

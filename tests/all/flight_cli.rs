@@ -579,3 +579,420 @@ fn forward_flight_problem_windows_and_evaluates() {
         .iter()
         .all(|w| !w.intervals.is_empty() && w.omega0_rad_s < 0.0));
 }
+
+// ---------------------------------------------------------------------
+// `landing flight`
+
+/// `landing flight ARGS` as JSON (exit 0 required).
+fn flight_json(args: &[&str]) -> serde_json::Value {
+    let out = crate::common::stdout_ok(
+        landing()
+            .arg("flight")
+            .args(args)
+            .args(["--format", "json"]),
+    );
+    serde_json::from_slice(&out).expect("JSON")
+}
+
+fn example_arg(name: &str) -> String {
+    example_path(name).to_str().expect("utf-8").to_string()
+}
+
+/// Checks that `text` is well-formed XML as far as an SVG of ours goes:
+/// every element closed in order, attribute quotes balanced, one root.
+fn assert_well_formed_svg(text: &str) {
+    assert!(text.starts_with("<svg"), "{}", &text[..text.len().min(80)]);
+    let mut stack: Vec<String> = Vec::new();
+    let mut rest = text;
+    let mut roots = 0;
+    while let Some(open) = rest.find('<') {
+        let after = &rest[open + 1..];
+        let close = after.find('>').expect("tag closed");
+        let tag = &after[..close];
+        assert_eq!(tag.matches('"').count() % 2, 0, "quotes in <{tag}>");
+        assert!(!tag.contains('<'), "< inside <{tag}>");
+        if let Some(name) = tag.strip_prefix('/') {
+            assert_eq!(
+                stack.pop().as_deref(),
+                Some(name.trim()),
+                "closing </{name}>"
+            );
+        } else if !tag.ends_with('/') && !tag.starts_with('?') && !tag.starts_with('!') {
+            let name = tag.split_whitespace().next().expect("name").to_string();
+            if stack.is_empty() {
+                roots += 1;
+            }
+            stack.push(name);
+        }
+        // Text between tags may not hold a raw '<' or an unescaped '&'.
+        let text_part = &after[close + 1..];
+        let next = text_part.find('<').unwrap_or(text_part.len());
+        let between = &text_part[..next];
+        for (k, _) in between.match_indices('&') {
+            let ent = &between[k..];
+            assert!(
+                ["&amp;", "&lt;", "&gt;", "&quot;", "&#"]
+                    .iter()
+                    .any(|e| ent.starts_with(e)),
+                "raw & in text {between:?}"
+            );
+        }
+        rest = text_part;
+    }
+    assert!(stack.is_empty(), "unclosed {stack:?}");
+    assert_eq!(roots, 1);
+}
+
+#[test]
+fn flight_json_has_the_issue_keys() {
+    for name in EXAMPLES {
+        let v = flight_json(&[&example_arg(name)]);
+        let td = &v["touchdown"];
+        for k in [
+            "time_s",
+            "theta0_rad",
+            "omega0_rad_s",
+            "icm_kg_m2",
+            "r_m",
+            "vx0_m_s",
+            "vy0_m_s",
+            "rotation_rad",
+        ] {
+            assert!(td[k].is_f64(), "{name}: touchdown.{k} in {td}");
+        }
+        assert!(v["balanced"].is_boolean());
+        assert!(v["margin_j"].is_f64());
+        let w = v["opening_window"].as_array().expect("array");
+        assert_eq!(w.len(), 1, "{name}: one opening interval");
+        for k in ["open_min_s", "open_max_s", "width_s"] {
+            assert!(w[0][k].is_f64(), "{name}: opening_window[0].{k}");
+        }
+        let (lo, hi) = (
+            w[0]["open_min_s"].as_f64().unwrap(),
+            w[0]["open_max_s"].as_f64().unwrap(),
+        );
+        assert_eq!(w[0]["width_s"].as_f64(), Some(hi - lo));
+        // The examples land at the centre of their window and stick.
+        assert_eq!(v["verdict"], "stuck", "{name}");
+        assert_eq!(v["balanced"], true);
+        assert!(lo < v["open_s"].as_f64().unwrap() && v["open_s"].as_f64().unwrap() < hi);
+        assert_eq!(v["opening_search"]["range_from"], "problem");
+    }
+}
+
+/// The touchdown state `flight` prints, fed to `landing evaluate` on the
+/// same problem, gives the same margin to 1e-12 relative: the problem's
+/// dismount is the nominal flight's (vx0 = vx, vy0 = the touchdown's), θ0
+/// and ω0 pass through JSON in shortest round-trip form (exact), the
+/// touchdown Icm is recovered as H/ω0 (within an ulp or two) and `r` comes
+/// from the touchdown table at its end node, where the landing shape's own
+/// exact `r` is stored; the mass, g, impact duration, foot and rule are the
+/// same. So only those last-bit differences remain (in practice the
+/// margins agree exactly).
+#[test]
+fn flight_touchdown_through_evaluate_gives_the_same_margin() {
+    for name in EXAMPLES {
+        let v = flight_json(&[&example_arg(name)]);
+        let td = &v["touchdown"];
+        let theta0 = td["theta0_rad"].as_f64().expect("θ0");
+        let omega0 = td["omega0_rad_s"].as_f64().expect("ω0");
+        let out = crate::common::stdout_ok(landing().args([
+            "evaluate",
+            &example_arg(name),
+            "--theta0",
+            &format!("{theta0:?}"),
+            "--omega0",
+            &format!("{omega0:?}"),
+        ]));
+        let e: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+        let (m_flight, m_eval) = (
+            v["margin_j"].as_f64().expect("margin"),
+            e["margin_j"].as_f64().expect("margin"),
+        );
+        approx::assert_relative_eq!(m_eval, m_flight, max_relative = 1e-12);
+        assert_eq!(e["balanced"], v["balanced"]);
+        approx::assert_relative_eq!(
+            e["icm_kg_m2"].as_f64().unwrap(),
+            td["icm_kg_m2"].as_f64().unwrap(),
+            max_relative = 1e-14
+        );
+    }
+}
+
+/// Opening-window edges to 1e-6 s: flying 1e-6 s inside each edge
+/// (`--open-s`) balances, 1e-6 s outside does not (the edges are refined
+/// to 1e-9 s, so both probes are on the right side by a wide margin).
+#[test]
+fn opening_window_edges_hold_to_a_microsecond_through_the_cli() {
+    for name in EXAMPLES {
+        let file = example_arg(name);
+        let v = flight_json(&[&file]);
+        let w = &v["opening_window"][0];
+        let lo = w["open_min_s"].as_f64().expect("lo");
+        let hi = w["open_max_s"].as_f64().expect("hi");
+        for (open, sticks) in [
+            (lo + 1e-6, true),
+            (hi - 1e-6, true),
+            (lo - 1e-6, false),
+            (hi + 1e-6, false),
+        ] {
+            let r = flight_json(&[&file, "--open-s", &format!("{open:?}")]);
+            assert_eq!(
+                r["balanced"], sticks,
+                "{name}: open_s = {open}: {}",
+                r["verdict"]
+            );
+            assert_eq!(r["open_s"].as_f64(), Some(open));
+            // The window itself does not depend on the flown open_s.
+            assert_eq!(r["opening_window"], v["opening_window"]);
+        }
+    }
+}
+
+/// Opening far too late is a result, not an error: exit 0, no touchdown,
+/// the reason shown.
+#[test]
+fn no_landing_is_a_result_with_its_reason() {
+    let file = example_arg("floor-double-back-tuck");
+    let v = flight_json(&[&file, "--open-s", "0.8"]);
+    assert_eq!(v["verdict"], "no_landing");
+    assert!(v["touchdown"].is_null());
+    assert_eq!(v["balanced"], false);
+    assert!(v["margin_j"].is_null());
+    assert_eq!(v["no_landing"]["reason"], "over_rotated");
+    let table = crate::common::stdout_ok(landing().args(["flight", &file, "--open-s", "0.8"]));
+    let table = String::from_utf8(table).expect("utf-8");
+    assert!(table.contains("no landing: over rotated"), "{table}");
+}
+
+/// With `open_s` a number, the window is searched over the default range:
+/// from the tuck's end to the latest certainly-rigid opening, and finds
+/// the same window as the problem's range (which lies inside it).
+#[test]
+fn default_opening_search_range() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let text = edit(
+        &example_text("floor-double-back-tuck"),
+        "open_s = [0.57, 0.67]",
+        "open_s = 0.62",
+    );
+    let path = dir.path().join("nominal.toml");
+    std::fs::write(&path, text).expect("write");
+    let v = flight_json(&[path.to_str().expect("utf-8")]);
+    let s = &v["opening_search"];
+    assert_eq!(s["range_from"], "default");
+    assert_eq!(s["open_lo_s"].as_f64(), Some(0.15));
+    // t_stand − opening_duration_s: the CM at ankle height + r of the layout.
+    let p = Problem::from_file(&path).expect("loads");
+    let flight = p.flight_at(None).expect("flight").expect("valid");
+    let (_, r) = flight.landing_inertia();
+    let stand = flight.body().ankle_height_m() + r;
+    let t_stand = (4.6 + (4.6f64 * 4.6 + 2.0 * 9.81 * (1.05 - stand)).sqrt()) / 9.81;
+    approx::assert_relative_eq!(
+        s["open_hi_s"].as_f64().unwrap(),
+        t_stand - 0.15,
+        max_relative = 1e-12
+    );
+    let ranged = flight_json(&[&example_arg("floor-double-back-tuck")]);
+    let (a, b) = (&v["opening_window"][0], &ranged["opening_window"][0]);
+    // Edges to 1e-9 s each, from different grids: agree to 2e-9 s.
+    for k in ["open_min_s", "open_max_s"] {
+        assert!(
+            (a[k].as_f64().unwrap() - b[k].as_f64().unwrap()).abs() < 2e-9,
+            "{k}"
+        );
+    }
+}
+
+#[test]
+fn trajectory_csv_and_svg() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    for name in EXAMPLES {
+        let csv = dir.path().join(format!("{name}.csv"));
+        let svg = dir.path().join(format!("{name}.svg"));
+        let v = flight_json(&[
+            &example_arg(name),
+            "--csv",
+            csv.to_str().unwrap(),
+            "--svg",
+            svg.to_str().unwrap(),
+        ]);
+        let text = std::fs::read_to_string(&csv).expect("csv");
+        let mut lines = text.lines();
+        assert_eq!(
+            lines.next(),
+            Some(landing::flight::TrajectorySample::CSV_HEADER)
+        );
+        let rows: Vec<Vec<f64>> = lines
+            .map(|l| l.split(',').map(|c| c.parse().expect("number")).collect())
+            .collect();
+        // Every 10 ms from 0, and the touchdown itself.
+        let t_end = v["touchdown"]["time_s"].as_f64().unwrap();
+        let grid = (t_end / 0.01).floor() as usize + 1;
+        assert_eq!(rows.len(), grid + 1, "{name}");
+        assert!(rows.iter().all(|r| r.len() == 9));
+        assert_eq!(rows[0][0], 0.0);
+        assert_eq!(rows[rows.len() - 1][0], t_end);
+        // The CM starts at the take-off height and moves at vx.
+        let p = Problem::load(&example_arg(name)).expect("loads");
+        let t = p.flight.expect("flight").takeoff;
+        assert_eq!(rows[0][2], t.cm_height_m);
+        approx::assert_relative_eq!(rows[10][1], t.vx_m_s * rows[10][0], max_relative = 1e-12);
+        let svg_text = std::fs::read_to_string(&svg).expect("svg");
+        assert_well_formed_svg(&svg_text);
+        assert!(
+            svg_text.contains("opening"),
+            "{name}: the opening is marked"
+        );
+    }
+}
+
+/// Bad input exits 2 with a clear message and writes no file.
+#[test]
+fn flight_bad_inputs_exit_2_without_output_files() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let d = dir.path();
+    let csv = d.join("t.csv");
+    let svg = d.join("s.svg");
+    let file = example_arg("floor-double-back-tuck");
+    let outputs = |extra: &[&str]| {
+        let mut c = landing();
+        c.arg("flight").args(extra).args([
+            "--csv",
+            csv.to_str().unwrap(),
+            "--svg",
+            svg.to_str().unwrap(),
+        ]);
+        c
+    };
+    let none_written = || assert!(!csv.exists() && !svg.exists(), "an output file was written");
+    // --open-s before the tuck is complete, or not finite.
+    let e = stderr_with(&mut outputs(&[&file, "--open-s", "0.1"]), 2);
+    assert!(
+        e.contains("flag --open-s = 0.1") && e.contains("tuck"),
+        "{e}"
+    );
+    none_written();
+    let e = stderr_with(&mut outputs(&[&file, "--open-s", "NaN"]), 2);
+    assert!(e.contains("flag --open-s"), "{e}");
+    none_written();
+    // A problem without a flight.
+    let e = stderr_with(&mut outputs(&["paper-double"]), 2);
+    assert!(e.contains("paper-double") && e.contains("[takeoff]"), "{e}");
+    none_written();
+    // A bad problem file.
+    let bad = d.join("bad.toml");
+    std::fs::write(
+        &bad,
+        edit(
+            &example_text("floor-double-back-tuck"),
+            "somersaults = 2",
+            "somersaults = -1",
+        ),
+    )
+    .expect("write");
+    let e = stderr_with(&mut outputs(&[bad.to_str().unwrap()]), 2);
+    assert!(
+        e.contains("takeoff.somersaults") && e.contains("bad.toml"),
+        "{e}"
+    );
+    none_written();
+    // --format csv; the same file twice; standard output; a folder; the input.
+    let e = stderr_with(&mut outputs(&[&file, "--format", "csv"]), 2);
+    assert!(e.contains("--format"), "{e}");
+    none_written();
+    let e = stderr_with(
+        landing().args([
+            "flight",
+            &file,
+            "--csv",
+            csv.to_str().unwrap(),
+            "--svg",
+            csv.to_str().unwrap(),
+        ]),
+        2,
+    );
+    assert!(e.contains("--csv and --svg"), "{e}");
+    none_written();
+    let e = stderr_with(landing().args(["flight", &file, "--csv", "-"]), 2);
+    assert!(e.contains("flag --csv = -"), "{e}");
+    let e = stderr_with(
+        landing().args(["flight", &file, "--svg", d.to_str().unwrap()]),
+        2,
+    );
+    assert!(e.contains("flag --svg") && e.contains("folder"), "{e}");
+    let copy = d.join("input.toml");
+    std::fs::copy(example_path("floor-double-back-tuck"), &copy).expect("copy");
+    let before = std::fs::read(&copy).expect("read");
+    let e = stderr_with(
+        landing().args([
+            "flight",
+            copy.to_str().unwrap(),
+            "--csv",
+            copy.to_str().unwrap(),
+        ]),
+        2,
+    );
+    assert!(e.contains("flag --csv") && e.contains("input file"), "{e}");
+    assert_eq!(std::fs::read(&copy).expect("read"), before);
+    let e = stderr_with(
+        landing().args([
+            "flight",
+            &file,
+            "--csv",
+            d.join("no/such/dir/t.csv").to_str().unwrap(),
+        ]),
+        2,
+    );
+    assert!(
+        e.contains("flag --csv") && e.contains("does not exist"),
+        "{e}"
+    );
+    none_written();
+}
+
+/// The committed `results/flight/` is what `landing flight` writes now for
+/// the four examples (regenerate with `.ci/regenerate-results`).
+#[test]
+fn committed_flight_results_are_current() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let committed = root().join("results/flight");
+    for name in EXAMPLES {
+        let csv = dir.path().join(format!("{name}.csv"));
+        let svg = dir.path().join(format!("{name}.svg"));
+        // As .ci/regenerate-results runs it: from the repository root, with
+        // the relative path (the JSON records the source).
+        let out = crate::common::stdout_ok(
+            landing()
+                .current_dir(root())
+                .arg("flight")
+                .arg(format!("problems/flight/{name}.toml"))
+                .args(["--format", "json", "--csv"])
+                .arg(&csv)
+                .arg("--svg")
+                .arg(&svg),
+        );
+        let read = |p: &Path| std::fs::read(p).expect("read");
+        assert!(
+            out == read(&committed.join(format!("{name}.json"))),
+            "results/flight/{name}.json is stale: run .ci/regenerate-results"
+        );
+        assert!(
+            read(&csv) == read(&committed.join(format!("{name}.csv"))),
+            "results/flight/{name}.csv is stale"
+        );
+        assert!(
+            read(&svg) == read(&committed.join(format!("{name}.svg"))),
+            "results/flight/{name}.svg is stale"
+        );
+    }
+    let table = crate::common::stdout_ok(
+        landing()
+            .current_dir(root())
+            .args(["flight", "problems/flight/floor-double-back-tuck.toml"]),
+    );
+    assert!(
+        table == std::fs::read(committed.join("floor-double-back-tuck.txt")).expect("read"),
+        "results/flight/floor-double-back-tuck.txt is stale"
+    );
+}

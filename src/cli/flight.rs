@@ -1,0 +1,250 @@
+//! `landing flight`: fly a flight problem from take-off to touchdown, land
+//! it, and find its opening window; optionally write the trajectory (CSV)
+//! and the stick-figure strip (SVG). The document is the library's
+//! ([`landing::flight::summary`]); this module only formats it and writes
+//! the files.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use anyhow::anyhow;
+
+use landing::flight::summary::{FlightRun, FlightSummary, SummaryError};
+use landing::flight::FlightError;
+use landing::fmt::num;
+use landing::output;
+
+use super::failure::{usage, Failure};
+use super::flags::{load, Format};
+use super::io::{out_file, write_file, Sink};
+
+/// `landing flight` flags.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Problem file with [takeoff] and [technique] (default: the floor
+    /// double back tuck example, relative to the repository root).
+    #[arg(default_value = "problems/flight/floor-double-back-tuck.toml")]
+    problem: String,
+    /// Opening time (s after take-off) to fly instead of the problem's
+    /// nominal `open_s`; not before the tuck is complete.
+    #[arg(long, allow_hyphen_values = true)]
+    open_s: Option<f64>,
+    /// Output format: table (default) or json.
+    #[arg(long, value_enum)]
+    format: Option<Format>,
+    /// Also write the trajectory (CSV: t, CM x/y, trunk angle, the three
+    /// joint angles, Icm, trunk rate) to this file.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// Also write the stick-figure strip of the flight (SVG) to this file.
+    #[arg(long)]
+    svg: Option<PathBuf>,
+}
+
+/// A file flag checked as `--out` is ([`out_file`]): missing or a regular
+/// file in an existing folder, not a link or an input; `-` is refused
+/// (standard output carries the table or JSON).
+fn file_flag(flag: &str, path: Option<&Path>, inputs: &[&str]) -> Result<Option<PathBuf>, Failure> {
+    let Some(path) = path else {
+        return Ok(None);
+    };
+    if path.as_os_str() == "-" {
+        return Err(usage(anyhow!(
+            "flag {flag} = -: expected a file (standard output carries the table or JSON)"
+        )));
+    }
+    // out_file names the flag `--out` in its messages: name this one.
+    match out_file(Some(path), inputs) {
+        Ok(Sink::File(p)) => Ok(Some(p)),
+        Ok(Sink::Stdout) => Err(usage(anyhow!("flag {flag} = -: expected a file"))),
+        Err(f) => Err(usage(anyhow!(
+            "{}",
+            format!("{:#}", f.error()).replacen("flag --out", &format!("flag {flag}"), 1)
+        ))),
+    }
+}
+
+/// Fly, print, write.
+pub fn run(a: Args) -> Result<(), Failure> {
+    let format = match a.format {
+        None | Some(Format::Table) => Format::Table,
+        Some(Format::Json) => Format::Json,
+        Some(Format::Csv) => {
+            return Err(usage(anyhow!(
+                "flag --format = csv: expected table or json for flight (the trajectory CSV goes to --csv FILE)"
+            )))
+        }
+    };
+    let inputs = [a.problem.as_str()];
+    let csv = file_flag("--csv", a.csv.as_deref(), &inputs)?;
+    let svg = file_flag("--svg", a.svg.as_deref(), &inputs)?;
+    if let (Some(c), Some(s)) = (&csv, &svg) {
+        if c == s {
+            return Err(usage(anyhow!(
+                "flags --csv and --svg = {}: expected two different files",
+                c.display()
+            )));
+        }
+    }
+    let problem = load(&a.problem)?;
+    let bad = |e: SummaryError| match (e, a.open_s) {
+        (
+            SummaryError::Invalid {
+                file,
+                error:
+                    FlightError::Invalid {
+                        key: "technique.open_s",
+                        value,
+                        allowed,
+                    },
+            },
+            Some(_),
+        ) => usage(anyhow!(
+            "{file}: flag --open-s = {}: expected {allowed}",
+            num(value)
+        )),
+        (e, _) => usage(e),
+    };
+    let run = FlightRun::new(&problem, a.open_s).map_err(bad)?;
+    let summary = run.summary().map_err(bad)?;
+    let text = match format {
+        Format::Json => output::json(&summary),
+        _ => table(&summary),
+    };
+    if let Some(path) = &csv {
+        write_file_named("--csv", path, &run.trajectory_csv())?;
+    }
+    if let Some(path) = &svg {
+        write_file_named("--svg", path, &run.svg())?;
+    }
+    print!("{text}");
+    Ok(())
+}
+
+/// [`write_file`], its message naming `flag`.
+fn write_file_named(flag: &str, path: &Path, text: &str) -> Result<(), Failure> {
+    write_file(path, text).map_err(|f| {
+        usage(anyhow!(
+            "{}",
+            format!("{:#}", f.error()).replacen("flag --out", &format!("flag {flag}"), 1)
+        ))
+    })
+}
+
+/// The human-readable summary.
+fn table(s: &FlightSummary) -> String {
+    let mut out = String::new();
+    let t = &s.takeoff;
+    let _ = writeln!(out, "{}", output::printable(&s.problem));
+    let _ = writeln!(
+        out,
+        "take-off: CM {:.3} m up, vx {:+.3} m/s, vy {:+.3} m/s, H {:+.2} kg m²/s ({}), trunk {:+.4} rad, {} somersault{}",
+        t.cm_height_m,
+        t.vx_m_s,
+        t.vy_m_s,
+        t.angular_momentum_kg_m2_s,
+        if t.angular_momentum_kg_m2_s > 0.0 { "backward" } else { "forward" },
+        t.trunk_angle_rad,
+        t.somersaults,
+        if t.somersaults == 1 { "" } else { "s" }
+    );
+    let _ = writeln!(out, "opening at {:.4} s after take-off", s.open_s);
+    match (&s.touchdown, &s.no_landing) {
+        (Some(td), _) => {
+            let _ = writeln!(
+                out,
+                "touchdown at {:.4} s: θ0 {:+.5} rad ({:+.2}°), ω0 {:+.4} rad/s, Icm {:.4} kg m², r {:.4} m, vx0 {:+.3} m/s, vy0 {:+.3} m/s, rotation {:.4} rad ({:.3} turns)",
+                td.time_s,
+                td.theta0_rad,
+                td.theta0_rad.to_degrees(),
+                td.omega0_rad_s,
+                td.icm_kg_m2,
+                td.r_m,
+                td.vx0_m_s,
+                td.vy0_m_s,
+                td.rotation_rad,
+                td.rotation_rad / std::f64::consts::TAU
+            );
+            let margin = s.margin_j.map_or("none (no impact root)".to_string(), |m| {
+                format!("{m:+.3} J")
+            });
+            let _ = writeln!(
+                out,
+                "landing: {}{}, margin {margin}",
+                s.verdict.replace('_', " "),
+                s.rotation_error.map_or(String::new(), |r| format!(
+                    " ({})",
+                    match r {
+                        landing::flight::RotationError::UnderRotated => "under-rotated",
+                        landing::flight::RotationError::OverRotated => "over-rotated",
+                    }
+                ))
+            );
+            let w: Vec<String> = s
+                .theta0_window
+                .iter()
+                .map(|i| format!("[{:+.5}, {:+.5}]", i.theta0_min_rad, i.theta0_max_rad))
+                .collect();
+            let _ = writeln!(
+                out,
+                "θ0 window at this touchdown: {} rad{}",
+                if w.is_empty() {
+                    "none".to_string()
+                } else {
+                    w.join(" ")
+                },
+                s.time_in_window_s.map_or(String::new(), |x| format!(
+                    ", time in window {:.2} ms",
+                    1e3 * x
+                ))
+            );
+        }
+        (None, Some(n)) => {
+            let _ = writeln!(
+                out,
+                "no landing: {} at {:.4} s (lean {:+.4} rad, phase {:?})",
+                n.reason.as_str().replace('_', " "),
+                n.time_s,
+                n.lean_rad,
+                n.phase
+            );
+        }
+        (None, None) => {}
+    }
+    let q = &s.opening_search;
+    let _ = writeln!(
+        out,
+        "opening window (open_s searched over [{:.4}, {:.4}] s, the {} range; {} flights):",
+        q.open_lo_s,
+        q.open_hi_s,
+        if q.range_from == "problem" {
+            "problem's"
+        } else {
+            "default"
+        },
+        q.flights
+    );
+    if s.opening_window.is_empty() {
+        let _ = writeln!(out, "  none: no opening time in the range sticks");
+    }
+    for i in &s.opening_window {
+        let _ = writeln!(
+            out,
+            "  {:.6} – {:.6} s  ({:.2} ms){}{}",
+            i.open_min_s,
+            i.open_max_s,
+            i.width_ms,
+            if i.cut_below {
+                ", cut at the lower search bound"
+            } else {
+                ""
+            },
+            if i.cut_above {
+                ", cut at the upper search bound"
+            } else {
+                ""
+            }
+        );
+    }
+    out
+}
