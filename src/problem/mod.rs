@@ -309,8 +309,13 @@ pub mod limits {
 
     /// `takeoff.trunk_angle_rad`: an angle from the vertical, so within
     /// half a turn either way (the flight library's own range).
-    pub const TRUNK_ANGLE_RAD: Limit =
-        Limit::open_below(-std::f64::consts::PI, std::f64::consts::PI, "rad");
+    pub const TRUNK_ANGLE_RAD: Limit = Limit {
+        lo: -std::f64::consts::PI,
+        hi: std::f64::consts::PI,
+        lo_open: true,
+        hi_open: true,
+        unit: "rad",
+    };
 
     /// `takeoff.somersaults`: full turns before the landing half-turn, a
     /// whole number; the most performed in gymnastics is 4 (a quadruple on

@@ -996,3 +996,27 @@ fn committed_flight_results_are_current() {
         "results/flight/floor-double-back-tuck.txt is stale"
     );
 }
+
+/// README's flight-key block ("Flight problem keys") is valid with the
+/// example's body, and its `[uncertainty]` values are the defaults, as it
+/// says.
+#[test]
+fn the_readme_flight_block_is_valid_and_shows_the_defaults() {
+    let readme = include_str!("../../README.md");
+    let section = &readme[readme.find("### Flight problem keys").expect("section")..];
+    let start = section.find("```toml\n").expect("toml block") + "```toml\n".len();
+    let block = &section[start..start + section[start..].find("```").expect("end")];
+    let base = example_text("floor-double-back-tuck");
+    let body = &base[base.find("[body]").expect("body")..];
+    let text = format!("name = \"README\"\n{block}\n{body}");
+    let p = Problem::from_toml_str(&text, "README.md").unwrap_or_else(|e| panic!("{e}"));
+    let f = p.flight.expect("flight");
+    assert_eq!(
+        f.uncertainty,
+        landing::problem::FlightUncertainty::default()
+    );
+    assert_eq!(f.open_range_s, Some([0.57, 0.67]));
+    // The same flight as the example file.
+    let example = Problem::load(&example_arg("floor-double-back-tuck")).expect("loads");
+    assert_eq!(Some(f.takeoff), example.flight.map(|e| e.takeoff));
+}
