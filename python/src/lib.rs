@@ -315,7 +315,8 @@ struct PyProblem {
 #[pymethods]
 impl PyProblem {
     /// A built-in problem: "paper-single" or "paper-double" (Tables 1-2 of
-    /// Sheets & Hubbard 2007).
+    /// Sheets & Hubbard 2007), or "paper-gymnast" (the double with a de
+    /// Leva body).
     #[staticmethod]
     fn builtin(name: &str) -> PyResult<Self> {
         match Problem::builtin(name) {
@@ -387,6 +388,26 @@ impl PyProblem {
     /// uncertainty, strategy; SI units, the TOML keys).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         from_json(py, &output::json(&self.inner))
+    }
+
+    /// The segmental body: the dict of `landing body NAME --format json`
+    /// (the library's `landing::body::summary`, so the same numbers).
+    ///
+    /// Keys: problem, model ("de-leva" or "yeadon"), formulas (Yeadon's, or
+    /// None), mass_kg (kg), height_m (m or None), toe_m, heel_m (m),
+    /// cm_height_standing_m (m), touchdown_shapes (the two names), shapes
+    /// (one dict per named shape: name, hip/knee/shoulder_flexion_rad (rad),
+    /// icm_kg_m2 (kg m²), r_m (m), ankle_cm_angle_rad (rad),
+    /// cm_height_standing_m (m, None unless the shape is standing)) and
+    /// segments (the segment table, one side: name, count, mass_kg,
+    /// length_m, origin, end, cm_from_origin_m, gyration_m).
+    ///
+    /// Raises ProblemError (the CLI's message) for a problem without a
+    /// `[body]` section.
+    fn body<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let doc = landing::body::summary::summary(&self.inner)
+            .map_err(|e| Error::Input(e.to_string()))?;
+        from_json(py, &output::json(&doc))
     }
 
     fn __repr__(&self) -> String {

@@ -229,6 +229,26 @@ def test_report_writes_the_clis_files(cli, tmp_path, monkeypatch):
     assert "gymnast.mass_kg" in rows[0]["error"]
 
 
+BODIES = ["paper-gymnast", *sorted(str(p) for p in (PROBLEMS / "bodies").glob("*.toml"))]
+
+
+@pytest.mark.parametrize("spec", BODIES)
+def test_body_equals_cli_json(cli, spec):
+    """Issue 10: Problem.body() is the document of `landing body --format
+    json` (both are landing::body::summary), on the built-in de Leva body
+    and the example de Leva and Yeadon bodies."""
+    got = landing.Problem.load(spec).body()
+    assert got == cli.json("body", spec, "--format", "json")
+    assert len(got["shapes"]) >= 2 and got["segments"]
+
+
+def test_body_of_a_problem_without_one_raises_the_clis_message(cli):
+    with pytest.raises(landing.ProblemError) as e:
+        landing.Problem.builtin("paper-double").body()
+    assert str(e.value) == cli.error("body", "paper-double")
+    assert "no [body] section" in str(e.value)
+
+
 def test_stick_curve_is_seeded_and_no_point_beats_the_plan():
     """The curve is the library's plan::stick_curve (compare-stick.svg): the
     same seed gives the same curve, and on the same samples no point of it

@@ -63,6 +63,7 @@
 mod de_leva;
 mod error;
 pub mod figure;
+pub mod summary;
 pub mod yeadon;
 
 pub use de_leva::{DeLevaRow, DeLevaTable, Sex, DE_LEVA_FEMALE, DE_LEVA_MALE};

@@ -5,9 +5,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use anyhow::anyhow;
-use serde::Serialize;
-
-use landing::body::{figure, Segment, Shape};
+use landing::body::summary::{self, BodySummary};
+use landing::body::{figure, Shape};
 use landing::output;
 
 use super::failure::{usage, Failure};
@@ -28,43 +27,12 @@ pub struct Args {
     svg: Option<PathBuf>,
 }
 
-#[derive(Serialize)]
-struct ShapeRow<'a> {
-    name: &'a str,
-    hip_flexion_rad: f64,
-    knee_flexion_rad: f64,
-    shoulder_flexion_rad: f64,
-    icm_kg_m2: f64,
-    r_m: f64,
-    ankle_cm_angle_rad: f64,
-    /// Standing CM height above the floor (m) for a standing (all-zero) shape.
-    cm_height_standing_m: Option<f64>,
-}
-
-#[derive(Serialize)]
-struct Doc<'a> {
-    problem: &'a str,
-    model: &'a str,
-    formulas: Option<&'a str>,
-    mass_kg: f64,
-    height_m: Option<f64>,
-    toe_m: f64,
-    heel_m: f64,
-    cm_height_standing_m: f64,
-    touchdown_shapes: [&'a str; 2],
-    shapes: Vec<ShapeRow<'a>>,
-    segments: &'a [Segment],
-}
-
 /// Print the body and write its figure.
 pub fn run(a: Args) -> Result<(), Failure> {
     let problem = load(&a.problem)?;
-    let Some(pb) = &problem.body else {
-        return Err(usage(anyhow!(
-            "{}: no [body] section: this problem gives its gymnast as an inertia range and a radius curve ([gymnast]), which has no segments or shapes to show (try the built-in paper-gymnast)",
-            problem.source
-        )));
-    };
+    // The document is the library's (`landing::body::summary`, also the
+    // Python package's `Problem.body()`); this command only formats it.
+    let doc = summary::summary(&problem).map_err(usage)?;
     let format = match a.format {
         None | Some(Format::Table) => Format::Table,
         Some(Format::Json) => Format::Json,
@@ -78,46 +46,12 @@ pub fn run(a: Args) -> Result<(), Failure> {
         Some(p) => Some(out_file(Some(p), &[a.problem.as_str()])?),
         None => None,
     };
-    let standing = pb.body.standing_cm_height_m();
-    let rows: Vec<ShapeRow> = pb
-        .shapes
-        .iter()
-        .map(|n| {
-            let e = pb.body.evaluate(&n.shape);
-            ShapeRow {
-                name: &n.name,
-                hip_flexion_rad: n.shape.hip_flexion_rad,
-                knee_flexion_rad: n.shape.knee_flexion_rad,
-                shoulder_flexion_rad: n.shape.shoulder_flexion_rad,
-                icm_kg_m2: e.icm_kg_m2,
-                r_m: e.r_m,
-                ankle_cm_angle_rad: e.ankle_cm_angle_rad,
-                cm_height_standing_m: (n.shape == Shape::STRAIGHT).then_some(standing),
-            }
-        })
-        .collect();
-    let formulas = match &pb.model {
-        landing::problem::BodyModel::Yeadon { formulas, .. } => Some(formulas.as_str()),
-        landing::problem::BodyModel::DeLeva => None,
-    };
-    let doc = Doc {
-        problem: &problem.name,
-        model: pb.model.name(),
-        formulas,
-        mass_kg: pb.mass_kg,
-        height_m: pb.height_m,
-        toe_m: problem.gymnast.toe_m,
-        heel_m: problem.gymnast.heel_m,
-        cm_height_standing_m: standing,
-        touchdown_shapes: [&pb.touchdown_names[0], &pb.touchdown_names[1]],
-        shapes: rows,
-        segments: pb.body.segments(),
-    };
     let text = match format {
         Format::Json => output::json(&doc),
         _ => table(&doc),
     };
-    if let Some(sink) = svg_sink {
+    // `summary` succeeded, so the problem has a body.
+    if let (Some(sink), Some(pb)) = (svg_sink, &problem.body) {
         let shapes: Vec<(&str, Shape)> = pb
             .shapes
             .iter()
@@ -132,14 +66,15 @@ pub fn run(a: Args) -> Result<(), Failure> {
     Ok(())
 }
 
-fn table(d: &Doc) -> String {
+fn table(d: &BodySummary) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "{}", output::printable(d.problem));
+    let _ = writeln!(s, "{}", output::printable(&d.problem));
     let _ = writeln!(
         s,
         "model {}{}; mass {:.3} kg{}; foot: toe {:.4} m, heel {:.4} m; standing CM height {:.4} m",
         d.model,
         d.formulas
+            .as_ref()
             .map_or(String::new(), |f| format!(" ({f} formulas)")),
         d.mass_kg,
         d.height_m
@@ -151,8 +86,8 @@ fn table(d: &Doc) -> String {
     let _ = writeln!(
         s,
         "touchdown line: {} (s = 0) → {} (s = 1)\n",
-        output::printable(d.touchdown_shapes[0]),
-        output::printable(d.touchdown_shapes[1])
+        output::printable(&d.touchdown_shapes[0]),
+        output::printable(&d.touchdown_shapes[1])
     );
     let _ = writeln!(
         s,
@@ -167,7 +102,7 @@ fn table(d: &Doc) -> String {
         "CM standing m"
     );
     for r in &d.shapes {
-        let name: String = output::printable(r.name).chars().take(20).collect();
+        let name: String = output::printable(&r.name).chars().take(20).collect();
         let _ = writeln!(
             s,
             "{:<20} {:>9.4} {:>9.4} {:>9.4} {:>10.4} {:>8.4} {:>12.4} {:>14}",
@@ -187,7 +122,7 @@ fn table(d: &Doc) -> String {
         "\n{:<14} {:>5} {:>9} {:>9} {:>30} {:>9} {:>10}",
         "segment", "count", "mass kg", "length m", "from", "CM m", "gyration m"
     );
-    for g in d.segments {
+    for g in &d.segments {
         let _ = writeln!(
             s,
             "{:<14} {:>5} {:>9.4} {:>9.4} {:>30} {:>9.4} {:>10.4}",

@@ -188,13 +188,72 @@ class _SummaryRow(TypedDict):
     """Monte Carlo stick probability (0..1)."""
     baseline_stick_probability: Optional[float]
 
+class _BodyShape(TypedDict):
+    """One named shape of ``[body.shapes]`` and what the body gives in it."""
+
+    name: str
+    hip_flexion_rad: float
+    """Hip flexion (rad; 0 straight, π/2 pike)."""
+    knee_flexion_rad: float
+    """Knee flexion (rad; 0 straight)."""
+    shoulder_flexion_rad: float
+    """Shoulder flexion (rad; 0 arms by the sides, π overhead)."""
+    icm_kg_m2: float
+    """Whole-body moment of inertia about the CM (kg m²)."""
+    r_m: float
+    """Ankle joint centre to CM distance (m)."""
+    ankle_cm_angle_rad: float
+    """Shank axis to ankle→CM line (rad), positive with the CM behind it."""
+    cm_height_standing_m: Optional[float]
+    """Standing CM height (m) for a standing (all-zero) shape, else None."""
+
+class _Segment(TypedDict):
+    """One row of the segment table (one side)."""
+
+    name: str
+    count: int
+    """How many the body has (2 for limbs)."""
+    mass_kg: float
+    """Mass of one (kg)."""
+    length_m: float
+    """Length between the end points (m)."""
+    origin: str
+    """The end point length and CM are measured from."""
+    end: str
+    cm_from_origin_m: float
+    """CM distance from origin along the segment (m)."""
+    gyration_m: float
+    """Radius of gyration about the left-right axis through the CM (m)."""
+
+class _Body(TypedDict):
+    """The document of ``landing body NAME --format json``."""
+
+    problem: str
+    """The problem's name."""
+    model: Literal["de-leva", "yeadon"]
+    formulas: Optional[str]
+    """Yeadon's formulas ("corrected" or "yeadon-package"); None for de Leva."""
+    mass_kg: float
+    height_m: Optional[float]
+    toe_m: float
+    """Ankle to toe, horizontal (m)."""
+    heel_m: float
+    """Ankle to heel, horizontal (m)."""
+    cm_height_standing_m: float
+    """Standing CM height above the floor (m)."""
+    touchdown_shapes: list[str]
+    """The two touchdown shapes' names (s = 0 and s = 1)."""
+    shapes: list[_BodyShape]
+    segments: list[_Segment]
+
 class Problem:
     """A validated landing problem: a gymnast, a dismount, the model settings
     and the uncertainty (README, "Problem files")."""
 
     @staticmethod
-    def builtin(name: Literal["paper-single", "paper-double"]) -> "Problem":
-        """A built-in problem: Tables 1-2 of Sheets & Hubbard (2007)."""
+    def builtin(name: Literal["paper-single", "paper-double", "paper-gymnast"]) -> "Problem":
+        """A built-in problem: Tables 1-2 of Sheets & Hubbard (2007), or the
+        double with a de Leva body (paper-gymnast)."""
     @staticmethod
     def from_file(path: _PathLike) -> "Problem":
         """Read and validate a TOML problem file. Raises ProblemError."""
@@ -218,6 +277,11 @@ class Problem:
     def to_dict(self) -> dict[str, Any]:
         """The validated problem (gymnast, dismount, model, uncertainty,
         strategy) with the TOML keys, SI units."""
+    def body(self) -> "_Body":
+        """The segmental body: the dict of ``landing body NAME --format
+        json`` (model, mass, foot, standing CM height, every named shape
+        with its Icm, r and ankle→CM angle, and the segment table). Raises
+        ProblemError for a problem without a ``[body]`` section."""
     @overload
     def evaluate(self, theta0: float, omega0: float, rule: Optional[_Rule] = None) -> _Evaluation: ...
     @overload
