@@ -33,6 +33,7 @@ pub mod output;
 pub mod plan;
 pub mod plot;
 pub mod problem;
+pub mod report;
 pub mod reproduce;
 pub mod roots;
 pub mod stats;

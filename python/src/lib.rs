@@ -21,10 +21,9 @@ use landing::fmt::num;
 use landing::model::{Evaluation, Touchdown};
 use landing::output;
 use landing::plan::{self as planner, Objective, PlanSettings};
+use landing::report::{self, BatchError, OutKind};
 use landing::window::{self, Window, WindowSettings};
 use landing::{BalanceRule, Problem};
-
-mod batch;
 
 create_exception!(
     landing,
@@ -49,6 +48,26 @@ impl From<Error> for PyErr {
             Error::Input(m) => ProblemError::new_err(m),
             Error::Runtime(m) => PyRuntimeError::new_err(m),
             Error::Io(m) => PyOSError::new_err(m),
+        }
+    }
+}
+
+impl From<BatchError> for Error {
+    /// Bad inputs and an unusable `out` are bad input; a file that cannot be
+    /// created or written is an I/O error, a figure that cannot be drawn a
+    /// failure. The message names `out` where the CLI names `--out`.
+    fn from(e: BatchError) -> Error {
+        let message = e.message("out");
+        match e {
+            BatchError::Input(_)
+            | BatchError::Out {
+                kind: OutKind::Refused,
+                ..
+            } => Error::Input(message),
+            BatchError::Out {
+                kind: OutKind::Io, ..
+            } => Error::Io(message),
+            BatchError::Draw(_) => Error::Runtime(message),
         }
     }
 }
@@ -778,20 +797,15 @@ fn compare_py<'py>(
     let args = PlannerArgs::new(samples, seed, objective, rule)?;
     let problems = problems_of(problems)?;
     if let Some(dir) = &out {
-        batch::out_dir(dir)?;
+        report::out_dir(dir).map_err(Error::from)?;
     }
-    let strategies = py.detach(|| batch::compare(&problems, &|p: &Problem| args.settings(p)));
-    let text = compare::json(&strategies);
+    let settings = |p: &Problem| args.settings(p);
+    let strategies = py.detach(|| report::compare(&problems, &settings));
     if let Some(dir) = &out {
-        let mut files = vec![
-            ("compare.csv".to_string(), compare::csv(&strategies)),
-            ("compare.json".to_string(), text.clone()),
-        ];
-        files.extend(compare::svgs(&strategies).map_err(|e| Error::Runtime(e.to_string()))?);
-        for (name, body) in &files {
-            batch::write(&dir.join(name), body)?;
-        }
+        py.detach(|| report::write_compare(dir, &strategies))
+            .map_err(Error::from)?;
     }
+    let text = compare::json(&strategies);
     from_json(py, &text)
 }
 
@@ -833,16 +847,19 @@ fn report_py<'py>(
     } else {
         inputs.extract()?
     };
-    let (files, skipped) = batch::discover(&inputs)?;
-    if !skipped.is_empty() {
+    let found = report::discover(&inputs).map_err(Error::from)?;
+    if !found.skipped.is_empty() {
         let warn = py.import("warnings")?.getattr("warn")?;
         let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
-        for message in skipped {
+        for message in &found.skipped {
             warn.call1((format!("report: {message}"), &category))?;
         }
     }
-    batch::out_dir(&out)?;
-    let rows = py.detach(|| batch::report(&files, &out, &|p: &Problem| args.settings(p)))?;
+    report::out_dir(&out).map_err(Error::from)?;
+    let settings = |p: &Problem| args.settings(p);
+    let rows = py
+        .detach(|| report::write_report(&found.files, &out, &settings, &|_| {}))
+        .map_err(Error::from)?;
     from_json(py, &landing::html::summary_json(&rows))
 }
 

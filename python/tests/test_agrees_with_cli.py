@@ -188,9 +188,9 @@ def test_compare_equals_cli_json_and_files(cli, tmp_path):
 
 
 def test_report_writes_the_clis_files(cli, tmp_path, monkeypatch):
-    """landing.report copies the CLI's discovery, page names, isolation and
-    write order (src/cli/report.rs; waiting on the library to expose them):
-    every file must be the CLI's, byte for byte. Issue 10: that includes
+    """landing.report and `landing report` both call the library's
+    landing::report (discovery, page names, isolation, write order): every
+    file must be the CLI's, byte for byte. Issue 10: that includes
     the discovery rules (a linked folder is not entered, a FIFO named
     *.toml is skipped with a warning) and the sweep of the output folder."""
     monkeypatch.chdir(tmp_path)

@@ -145,6 +145,9 @@ mod tests {
     fn a_curve_problem_has_no_body() {
         let problem = Problem::builtin("paper-double").expect("built in");
         let e = summary(&problem).expect_err("no [body]");
-        assert!(e.to_string().starts_with("paper-double: no [body] section"), "{e}");
+        assert!(
+            e.to_string().starts_with("paper-double: no [body] section"),
+            "{e}"
+        );
     }
 }

@@ -7,14 +7,12 @@
 use std::path::PathBuf;
 
 use anyhow::anyhow;
-use rayon::prelude::*;
 
-use landing::compare::{self, StrategyPlan, StrategyResult};
+use landing::compare::{self, StrategyResult};
+use landing::report::{self, BatchError};
 
-use super::failure::{runtime, Failure};
+use super::failure::{runtime, usage, Failure};
 use super::flags::{load, Format, PlannerFlags};
-use super::io::{out_dir, write_file};
-use landing::isolate::{finite_plan, finite_windows, isolated};
 
 /// `landing compare` flags.
 #[derive(Debug, clap::Args)]
@@ -41,40 +39,18 @@ pub fn run(a: Args) -> Result<(), Failure> {
         .map(|s| load(s))
         .collect::<Result<Vec<_>, _>>()?;
     if let Some(dir) = &a.out {
-        out_dir(dir)?;
+        report::out_dir(dir).map_err(failure)?;
     }
-    let strategies: Vec<StrategyResult> = problems
-        .par_iter()
-        .map(|p| {
-            let settings = a.planner.settings(p);
-            let outcome = isolated(&p.source, || {
-                let s = StrategyPlan::compute(p, &settings);
-                finite_plan(&s.plan)
-                    .and_then(|()| finite_windows(&s.windows))
-                    .map_err(|e| format!("{}: {e}", p.source))?;
-                Ok(Box::new(s))
-            });
-            StrategyResult {
-                source: p.source.clone(),
-                name: p.name.clone(),
-                outcome,
-            }
-        })
-        .collect();
+    // Planned in parallel, each strategy isolated (landing::report).
+    let settings = |p: &landing::Problem| a.planner.settings(p);
+    let strategies = report::compare(&problems, &settings);
     let text = match a.format {
         Format::Table => compare::table(&strategies),
         Format::Csv => compare::csv(&strategies),
         Format::Json => compare::json(&strategies),
     };
     if let Some(dir) = &a.out {
-        let mut files = vec![
-            ("compare.csv".to_string(), compare::csv(&strategies)),
-            ("compare.json".to_string(), compare::json(&strategies)),
-        ];
-        files.extend(compare::svgs(&strategies).map_err(runtime)?);
-        for (name, body) in &files {
-            write_file(&dir.join(name), body)?;
-        }
+        report::write_compare(dir, &strategies).map_err(failure)?;
     }
     print!("{text}");
     let failed: Vec<&StrategyResult> = strategies.iter().filter(|s| s.error().is_some()).collect();
@@ -87,4 +63,14 @@ pub fn run(a: Args) -> Result<(), Failure> {
         )));
     }
     Ok(())
+}
+
+/// A batch error as this command's failure: an unusable or unwritable
+/// `--out` is exit 2, a figure that cannot be drawn exit 1.
+fn failure(e: BatchError) -> Failure {
+    let message = anyhow!(e.message("flag --out"));
+    match e {
+        BatchError::Input(_) | BatchError::Out { .. } => usage(message),
+        BatchError::Draw(_) => runtime(message),
+    }
 }

@@ -24,7 +24,6 @@ use anyhow::{anyhow, Context};
 // shared with the Python package so both write files the same way.
 #[cfg(test)]
 use landing::files::is_temp_name;
-pub use landing::files::read_regular;
 use landing::files::{sweep, sweep_for, write_atomic};
 
 use super::failure::{usage, Failure};
