@@ -773,8 +773,10 @@ fn problems_of(problems: &Bound<'_, PyAny>) -> PyResult<Vec<Problem>> {
 /// line; one that does not load raises ProblemError before any work.
 /// samples, seed, objective, rule: as `Problem.plan`. out: if given, a
 /// folder (created; the `.NAME.landing-tmp` files a killed run left are
-/// removed) that receives compare.csv, compare.json, compare-bands.svg and
-/// compare-stick.svg, as `landing compare --out`, each written whole.
+/// removed) that receives compare.csv, compare.json and the SVGs
+/// (compare-bands.svg, compare-stick.svg, and compare-postures.svg when a
+/// strategy has a target), as `landing compare --out`, each written whole; an
+/// out that exists and is not a folder, or is "-", raises ProblemError.
 ///
 /// A strategy whose computation fails (a panic, a non-finite figure) does
 /// not raise: its row has status "error", the message in "error", target
@@ -823,7 +825,8 @@ fn compare_py<'py>(
 /// Returns the summary rows (summary.json as Python objects). A bad problem
 /// file, or one whose computation fails, does not raise: its row has status
 /// "error" and the message. Raises ProblemError for a missing input, when
-/// no *.toml is found, or when out exists and is not a folder.
+/// no *.toml is found, or when out exists and is not a folder or is "-"
+/// (standard output to the CLI), and OSError when a file cannot be written.
 #[pyfunction]
 #[pyo3(
     name = "report",

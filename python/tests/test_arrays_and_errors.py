@@ -174,6 +174,22 @@ def test_an_out_that_is_not_a_folder_raises(tmp_path):
     assert out.read_text() == "mine"
 
 
+def test_an_out_of_dash_raises_as_the_cli(cli, tmp_path, monkeypatch):
+    """`-` is standard output to the CLI, never a folder: the library's
+    check (landing::report::out_dir) refuses it for both, before any work
+    and without creating a folder named "-"."""
+    monkeypatch.chdir(tmp_path)
+    want = cli.error("report", PROBLEMS / "paper-single.toml", "--out", "-")
+    assert want == "flag --out = -: this command writes a folder, not standard output"
+    with pytest.raises(landing.ProblemError) as e:
+        landing.report(PROBLEMS / "paper-single.toml", "-", samples=100)
+    assert message(e) == want.removeprefix("flag --")
+    with pytest.raises(landing.ProblemError) as e:
+        landing.compare(["paper-single"], samples=100, out="-")
+    assert message(e) == want.removeprefix("flag --")
+    assert not (tmp_path / "-").exists()
+
+
 def longest_stall(call):
     """Run `call` in a thread while this thread spins in Python; return the
     longest time this thread could not run (s) and how long `call` took."""

@@ -114,6 +114,67 @@ fn run_report(inputs: &Path, out: &Path) -> assert_cmd::assert::Assert {
         .assert()
 }
 
+/// Progress without a terminal: one `report: [k/N] INPUT: ok|error` line
+/// per problem on stderr (the library's progress callback, told as each
+/// page is written), every k from 1 to N once, each input once with its
+/// status.
+#[test]
+fn report_prints_one_progress_line_per_problem() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let inputs = report_inputs(dir.path());
+    let out = dir.path().join("report");
+    let done = run_report(&inputs, &out).code(1);
+    let stderr = String::from_utf8_lossy(&done.get_output().stderr).into_owned();
+    let mut counts = Vec::new();
+    let mut seen = Vec::new();
+    for line in stderr.lines() {
+        let Some(rest) = line.strip_prefix("report: [") else {
+            continue;
+        };
+        let (k, rest) = rest.split_once("/4] ").expect("k/N");
+        counts.push(k.parse::<usize>().expect("k"));
+        let (input, status) = rest.rsplit_once(": ").expect("input: status");
+        seen.push((input.to_string(), status.to_string()));
+    }
+    counts.sort();
+    assert_eq!(counts, [1, 2, 3, 4], "{stderr}");
+    seen.sort();
+    let shown = |p: &str| inputs.join(p).display().to_string();
+    assert_eq!(
+        seen,
+        [
+            (shown("broken.toml"), "error".to_string()),
+            (shown("nested/paper-double.toml"), "ok".to_string()),
+            (shown("paper-single.toml"), "ok".to_string()),
+            (shown("unknown.toml"), "error".to_string()),
+        ],
+        "{stderr}"
+    );
+}
+
+/// `--out -` (standard output to the file commands) is refused for the
+/// folder commands before any work: exit 2, the flag named, nothing made.
+#[test]
+fn report_and_compare_refuse_out_dash() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let problem = dir.path().join("p.toml");
+    std::fs::write(&problem, SINGLE).expect("write");
+    for args in [
+        vec!["report", "p.toml", "--out", "-"],
+        vec!["compare", "paper-single", "--out", "-"],
+    ] {
+        landing()
+            .current_dir(dir.path())
+            .args(&args)
+            .assert()
+            .code(2)
+            .stderr(predicates::str::contains(
+                "flag --out = -: this command writes a folder, not standard output",
+            ));
+    }
+    assert!(!dir.path().join("-").exists());
+}
+
 #[test]
 fn report_isolates_bad_files_and_writes_every_page() {
     let dir = tempfile::tempdir().expect("tempdir");

@@ -330,7 +330,8 @@ def compare(problems: Sequence[Union[Problem, _PathLike]], samples: int = 100_00
     A problem that does not load raises ProblemError before any work; a
     strategy whose computation fails is a row with status "error" and its
     message, ranked last. With ``out``, also writes compare.csv,
-    compare.json, compare-bands.svg and compare-stick.svg there (created,
+    compare.json and the SVGs (compare-bands.svg, compare-stick.svg, and
+    compare-postures.svg when any strategy has a target) there (created,
     swept of the .NAME.landing-tmp files a killed run left; each file
     written whole), as ``landing compare --out``."""
 
@@ -346,4 +347,6 @@ def report(inputs: Union[_PathLike, Sequence[_PathLike]], out: _PathLike, sample
     drawn, index.html last. Returns summary.json's rows; a bad problem file
     (or a failed computation) gets an "error" row instead of raising.
     Raises ProblemError for a missing input, no *.toml found, or an ``out``
-    that exists and is not a folder."""
+    that exists and is not a folder or is "-" (standard output to the
+    CLI); OSError when a file cannot be written. Runs on all cores (the
+    problems in parallel) with the GIL released."""
