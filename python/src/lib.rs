@@ -8,6 +8,7 @@
 //! flag), releases the GIL around the work and builds numpy columns.
 
 use std::path::PathBuf;
+use std::sync::Mutex;
 
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::create_exception;
@@ -21,7 +22,7 @@ use landing::fmt::num;
 use landing::model::{Evaluation, Touchdown};
 use landing::output;
 use landing::plan::{self as planner, Objective, PlanSettings};
-use landing::report::{self, BatchError, OutKind};
+use landing::report::{self, BatchError, OutKind, Progress};
 use landing::window::{self, Window, WindowSettings};
 use landing::{BalanceRule, Problem};
 
@@ -820,7 +821,14 @@ fn compare_py<'py>(
 /// not regular files are skipped with a UserWarning. out: the output folder
 /// (created; the `.NAME.landing-tmp` files a killed run left are removed).
 /// samples, seed, objective, rule: as `Problem.plan`. Each page is written
-/// whole as soon as it is drawn, index.html last.
+/// whole as soon as it is drawn, index.html last. Problems run in parallel
+/// on all cores with the GIL released.
+///
+/// progress: if given, called as `progress(done, total, input, ok)` after
+/// each page is written (from a worker thread, in completion order: `done`
+/// counts 1..total, `ok` is False for an error page), as the CLI's progress
+/// line. An exception it raises stops further calls and is raised once the
+/// report is written.
 ///
 /// Returns the summary rows (summary.json as Python objects). A bad problem
 /// file, or one whose computation fails, does not raise: its row has status
@@ -830,9 +838,11 @@ fn compare_py<'py>(
 #[pyfunction]
 #[pyo3(
     name = "report",
-    signature = (inputs, out, samples = None, seed = None, objective = "stick", rule = None),
-    text_signature = "(inputs, out, samples=100000, seed=1, objective='stick', rule=None)"
+    signature = (inputs, out, samples = None, seed = None, objective = "stick", rule = None, progress = None),
+    text_signature = "(inputs, out, samples=100000, seed=1, objective='stick', rule=None, progress=None)"
 )]
+// The Python signature's keyword arguments, one parameter each.
+#[allow(clippy::too_many_arguments)]
 fn report_py<'py>(
     py: Python<'py>,
     inputs: &Bound<'py, PyAny>,
@@ -841,6 +851,7 @@ fn report_py<'py>(
     seed: Option<&Bound<'py, PyAny>>,
     objective: &str,
     rule: Option<&str>,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let args = PlannerArgs::new(samples, seed, objective, rule)?;
     let inputs: Vec<PathBuf> = if inputs.is_instance_of::<PyString>() {
@@ -860,9 +871,34 @@ fn report_py<'py>(
     }
     report::out_dir(&out).map_err(Error::from)?;
     let settings = |p: &Problem| args.settings(p);
+    // The first exception `progress` raised; the lock is never held while
+    // Python runs (the callback may release the GIL: holding the lock then
+    // could deadlock against a thread waiting for the GIL).
+    let raised: Mutex<Option<PyErr>> = Mutex::new(None);
+    let lock = || {
+        raised
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner())
+    };
+    let tell = |p: Progress<'_>| {
+        let Some(callback) = &progress else {
+            return;
+        };
+        Python::attach(|py| {
+            if lock().is_some() {
+                return;
+            }
+            if let Err(e) = callback.call1(py, (p.done, p.total, p.input, p.ok)) {
+                lock().get_or_insert(e);
+            }
+        });
+    };
     let rows = py
-        .detach(|| report::write_report(&found.files, &out, &settings, &|_| {}))
+        .detach(|| report::write_report(&found.files, &out, &settings, &tell))
         .map_err(Error::from)?;
+    if let Some(e) = lock().take() {
+        return Err(e);
+    }
     from_json(py, &landing::html::summary_json(&rows))
 }
 

@@ -229,6 +229,33 @@ def test_report_writes_the_clis_files(cli, tmp_path, monkeypatch):
     assert "gymnast.mass_kg" in rows[0]["error"]
 
 
+def test_report_progress_is_told_once_per_problem(tmp_path):
+    """Issue 7 §4 / 10: the library's progress callback reaches Python:
+    one call per problem, done counting 1..total, with each input and
+    whether its page is an error page; an exception in the callback is
+    raised after the report is written."""
+    inputs = tmp_path / "inputs"
+    inputs.mkdir()
+    shutil.copy(PROBLEMS / "paper-single.toml", inputs)
+    shutil.copy(PROBLEMS / "paper-double.toml", inputs)
+    (inputs / "bad.toml").write_text("name = 3")
+    calls = []
+    rows = landing.report(inputs, tmp_path / "out", samples=500,
+                          progress=lambda *a: calls.append(a))
+    assert sorted(c[0] for c in calls) == [1, 2, 3]
+    assert {c[1] for c in calls} == {3}
+    assert sorted((c[2], c[3]) for c in calls) == sorted(
+        (r["input"], r["status"] == "ok") for r in rows)
+    assert [r["status"] for r in rows] == ["error", "ok", "ok"]
+
+    def fails(*_):
+        raise KeyError("stop")
+
+    with pytest.raises(KeyError):
+        landing.report(inputs, tmp_path / "out2", samples=500, progress=fails)
+    assert (tmp_path / "out2" / "index.html").is_file()
+
+
 BODIES = ["paper-gymnast", *sorted(str(p) for p in (PROBLEMS / "bodies").glob("*.toml"))]
 
 

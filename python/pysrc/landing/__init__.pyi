@@ -3,7 +3,7 @@
 θ is positive leaning backward; ω positive rotating backward."""
 
 import os
-from typing import Any, final, Literal, Optional, Sequence, Tuple, TypedDict, Union, overload
+from typing import Any, Callable, final, Literal, Optional, Sequence, Tuple, TypedDict, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -246,6 +246,7 @@ class _Body(TypedDict):
     shapes: list[_BodyShape]
     segments: list[_Segment]
 
+@final
 class Problem:
     """A validated landing problem: a gymnast, a dismount, the model settings
     and the uncertainty (README, "Problem files")."""
@@ -337,7 +338,8 @@ def compare(problems: Sequence[Union[Problem, _PathLike]], samples: int = 100_00
 
 def report(inputs: Union[_PathLike, Sequence[_PathLike]], out: _PathLike, samples: int = 100_000,
            seed: int = 1, objective: _Objective = "stick",
-           rule: Optional[_Rule] = None) -> list[_SummaryRow]:
+           rule: Optional[_Rule] = None,
+           progress: Optional[Callable[[int, int, str, bool], Any]] = None) -> list[_SummaryRow]:
     """The HTML report of ``landing report INPUT... --out OUT`` (the same
     files, byte for byte): a page per problem, index.html, summary.csv,
     summary.json. Folders are searched recursively for *.toml; links to
@@ -349,4 +351,10 @@ def report(inputs: Union[_PathLike, Sequence[_PathLike]], out: _PathLike, sample
     Raises ProblemError for a missing input, no *.toml found, or an ``out``
     that exists and is not a folder or is "-" (standard output to the
     CLI); OSError when a file cannot be written. Runs on all cores (the
-    problems in parallel) with the GIL released."""
+    problems in parallel) with the GIL released.
+
+    ``progress``, if given, is called as ``progress(done, total, input,
+    ok)`` after each page is written (from a worker thread, in completion
+    order; ``done`` counts 1..total; ``ok`` False for an error page), like
+    the CLI's progress line. An exception it raises stops further calls
+    and is raised once the report is written."""
