@@ -8,6 +8,7 @@
 //! flag), releases the GIL around the work and builds numpy columns.
 
 use std::path::PathBuf;
+use std::sync::Mutex;
 
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::create_exception;
@@ -21,10 +22,9 @@ use landing::fmt::num;
 use landing::model::{Evaluation, Touchdown};
 use landing::output;
 use landing::plan::{self as planner, Objective, PlanSettings};
+use landing::report::{self, BatchError, OutKind, Progress};
 use landing::window::{self, Window, WindowSettings};
 use landing::{BalanceRule, Problem};
-
-mod batch;
 
 create_exception!(
     landing,
@@ -49,6 +49,26 @@ impl From<Error> for PyErr {
             Error::Input(m) => ProblemError::new_err(m),
             Error::Runtime(m) => PyRuntimeError::new_err(m),
             Error::Io(m) => PyOSError::new_err(m),
+        }
+    }
+}
+
+impl From<BatchError> for Error {
+    /// Bad inputs and an unusable `out` are bad input; a file that cannot be
+    /// created or written is an I/O error, a figure that cannot be drawn a
+    /// failure. The message names `out` where the CLI names `--out`.
+    fn from(e: BatchError) -> Error {
+        let message = e.message("out");
+        match e {
+            BatchError::Input(_)
+            | BatchError::Out {
+                kind: OutKind::Refused,
+                ..
+            } => Error::Input(message),
+            BatchError::Out {
+                kind: OutKind::Io, ..
+            } => Error::Io(message),
+            BatchError::Draw(_) => Error::Runtime(message),
         }
     }
 }
@@ -315,7 +335,8 @@ struct PyProblem {
 #[pymethods]
 impl PyProblem {
     /// A built-in problem: "paper-single" or "paper-double" (Tables 1-2 of
-    /// Sheets & Hubbard 2007).
+    /// Sheets & Hubbard 2007), or "paper-gymnast" (the double with a de
+    /// Leva body).
     #[staticmethod]
     fn builtin(name: &str) -> PyResult<Self> {
         match Problem::builtin(name) {
@@ -387,6 +408,26 @@ impl PyProblem {
     /// uncertainty, strategy; SI units, the TOML keys).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         from_json(py, &output::json(&self.inner))
+    }
+
+    /// The segmental body: the dict of `landing body NAME --format json`
+    /// (the library's `landing::body::summary`, so the same numbers).
+    ///
+    /// Keys: problem, model ("de-leva" or "yeadon"), formulas (Yeadon's, or
+    /// None), mass_kg (kg), height_m (m or None), toe_m, heel_m (m),
+    /// cm_height_standing_m (m), touchdown_shapes (the two names), shapes
+    /// (one dict per named shape: name, hip/knee/shoulder_flexion_rad (rad),
+    /// icm_kg_m2 (kg m²), r_m (m), ankle_cm_angle_rad (rad),
+    /// cm_height_standing_m (m, None unless the shape is standing)) and
+    /// segments (the segment table, one side: name, count, mass_kg,
+    /// length_m, origin, end, cm_from_origin_m, gyration_m).
+    ///
+    /// Raises ProblemError (the CLI's message) for a problem without a
+    /// `[body]` section.
+    fn body<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let doc = landing::body::summary::summary(&self.inner)
+            .map_err(|e| Error::Input(e.to_string()))?;
+        from_json(py, &output::json(&doc))
     }
 
     fn __repr__(&self) -> String {
@@ -733,8 +774,10 @@ fn problems_of(problems: &Bound<'_, PyAny>) -> PyResult<Vec<Problem>> {
 /// line; one that does not load raises ProblemError before any work.
 /// samples, seed, objective, rule: as `Problem.plan`. out: if given, a
 /// folder (created; the `.NAME.landing-tmp` files a killed run left are
-/// removed) that receives compare.csv, compare.json, compare-bands.svg and
-/// compare-stick.svg, as `landing compare --out`, each written whole.
+/// removed) that receives compare.csv, compare.json and the SVGs
+/// (compare-bands.svg, compare-stick.svg, and compare-postures.svg when a
+/// strategy has a target), as `landing compare --out`, each written whole; an
+/// out that exists and is not a folder, or is "-", raises ProblemError.
 ///
 /// A strategy whose computation fails (a panic, a non-finite figure) does
 /// not raise: its row has status "error", the message in "error", target
@@ -757,20 +800,15 @@ fn compare_py<'py>(
     let args = PlannerArgs::new(samples, seed, objective, rule)?;
     let problems = problems_of(problems)?;
     if let Some(dir) = &out {
-        batch::out_dir(dir)?;
+        report::out_dir(dir).map_err(Error::from)?;
     }
-    let strategies = py.detach(|| batch::compare(&problems, &|p: &Problem| args.settings(p)));
-    let text = compare::json(&strategies);
+    let settings = |p: &Problem| args.settings(p);
+    let strategies = py.detach(|| report::compare(&problems, &settings));
     if let Some(dir) = &out {
-        let mut files = vec![
-            ("compare.csv".to_string(), compare::csv(&strategies)),
-            ("compare.json".to_string(), text.clone()),
-        ];
-        files.extend(compare::svgs(&strategies).map_err(|e| Error::Runtime(e.to_string()))?);
-        for (name, body) in &files {
-            batch::write(&dir.join(name), body)?;
-        }
+        py.detach(|| report::write_compare(dir, &strategies))
+            .map_err(Error::from)?;
     }
+    let text = compare::json(&strategies);
     from_json(py, &text)
 }
 
@@ -783,18 +821,28 @@ fn compare_py<'py>(
 /// not regular files are skipped with a UserWarning. out: the output folder
 /// (created; the `.NAME.landing-tmp` files a killed run left are removed).
 /// samples, seed, objective, rule: as `Problem.plan`. Each page is written
-/// whole as soon as it is drawn, index.html last.
+/// whole as soon as it is drawn, index.html last. Problems run in parallel
+/// on all cores with the GIL released.
+///
+/// progress: if given, called as `progress(done, total, input, ok)` after
+/// each page is written (from a worker thread, in completion order: `done`
+/// counts 1..total, `ok` is False for an error page), as the CLI's progress
+/// line. An exception it raises stops further calls and is raised once the
+/// report is written.
 ///
 /// Returns the summary rows (summary.json as Python objects). A bad problem
 /// file, or one whose computation fails, does not raise: its row has status
 /// "error" and the message. Raises ProblemError for a missing input, when
-/// no *.toml is found, or when out exists and is not a folder.
+/// no *.toml is found, or when out exists and is not a folder or is "-"
+/// (standard output to the CLI), and OSError when a file cannot be written.
 #[pyfunction]
 #[pyo3(
     name = "report",
-    signature = (inputs, out, samples = None, seed = None, objective = "stick", rule = None),
-    text_signature = "(inputs, out, samples=100000, seed=1, objective='stick', rule=None)"
+    signature = (inputs, out, samples = None, seed = None, objective = "stick", rule = None, progress = None),
+    text_signature = "(inputs, out, samples=100000, seed=1, objective='stick', rule=None, progress=None)"
 )]
+// The Python signature's keyword arguments, one parameter each.
+#[allow(clippy::too_many_arguments)]
 fn report_py<'py>(
     py: Python<'py>,
     inputs: &Bound<'py, PyAny>,
@@ -803,6 +851,7 @@ fn report_py<'py>(
     seed: Option<&Bound<'py, PyAny>>,
     objective: &str,
     rule: Option<&str>,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let args = PlannerArgs::new(samples, seed, objective, rule)?;
     let inputs: Vec<PathBuf> = if inputs.is_instance_of::<PyString>() {
@@ -812,16 +861,44 @@ fn report_py<'py>(
     } else {
         inputs.extract()?
     };
-    let (files, skipped) = batch::discover(&inputs)?;
-    if !skipped.is_empty() {
+    let found = report::discover(&inputs).map_err(Error::from)?;
+    if !found.skipped.is_empty() {
         let warn = py.import("warnings")?.getattr("warn")?;
         let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
-        for message in skipped {
+        for message in &found.skipped {
             warn.call1((format!("report: {message}"), &category))?;
         }
     }
-    batch::out_dir(&out)?;
-    let rows = py.detach(|| batch::report(&files, &out, &|p: &Problem| args.settings(p)))?;
+    report::out_dir(&out).map_err(Error::from)?;
+    let settings = |p: &Problem| args.settings(p);
+    // The first exception `progress` raised; the lock is never held while
+    // Python runs (the callback may release the GIL: holding the lock then
+    // could deadlock against a thread waiting for the GIL).
+    let raised: Mutex<Option<PyErr>> = Mutex::new(None);
+    let lock = || {
+        raised
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner())
+    };
+    let tell = |p: Progress<'_>| {
+        let Some(callback) = &progress else {
+            return;
+        };
+        Python::attach(|py| {
+            if lock().is_some() {
+                return;
+            }
+            if let Err(e) = callback.call1(py, (p.done, p.total, p.input, p.ok)) {
+                lock().get_or_insert(e);
+            }
+        });
+    };
+    let rows = py
+        .detach(|| report::write_report(&found.files, &out, &settings, &tell))
+        .map_err(Error::from)?;
+    if let Some(e) = lock().take() {
+        return Err(e);
+    }
     from_json(py, &landing::html::summary_json(&rows))
 }
 

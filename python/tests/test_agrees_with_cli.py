@@ -188,9 +188,9 @@ def test_compare_equals_cli_json_and_files(cli, tmp_path):
 
 
 def test_report_writes_the_clis_files(cli, tmp_path, monkeypatch):
-    """landing.report copies the CLI's discovery, page names, isolation and
-    write order (src/cli/report.rs; waiting on the library to expose them):
-    every file must be the CLI's, byte for byte. Issue 10: that includes
+    """landing.report and `landing report` both call the library's
+    landing::report (discovery, page names, isolation, write order): every
+    file must be the CLI's, byte for byte. Issue 10: that includes
     the discovery rules (a linked folder is not entered, a FIFO named
     *.toml is skipped with a warning) and the sweep of the output folder."""
     monkeypatch.chdir(tmp_path)
@@ -227,6 +227,53 @@ def test_report_writes_the_clis_files(cli, tmp_path, monkeypatch):
     assert rows == json.loads((tmp_path / "cli" / "summary.json").read_text())
     assert [r["status"] for r in rows] == ["error", "ok", "ok"]
     assert "gymnast.mass_kg" in rows[0]["error"]
+
+
+def test_report_progress_is_told_once_per_problem(tmp_path):
+    """Issue 7 §4 / 10: the library's progress callback reaches Python:
+    one call per problem, done counting 1..total, with each input and
+    whether its page is an error page; an exception in the callback is
+    raised after the report is written."""
+    inputs = tmp_path / "inputs"
+    inputs.mkdir()
+    shutil.copy(PROBLEMS / "paper-single.toml", inputs)
+    shutil.copy(PROBLEMS / "paper-double.toml", inputs)
+    (inputs / "bad.toml").write_text("name = 3")
+    calls = []
+    rows = landing.report(inputs, tmp_path / "out", samples=500,
+                          progress=lambda *a: calls.append(a))
+    assert sorted(c[0] for c in calls) == [1, 2, 3]
+    assert {c[1] for c in calls} == {3}
+    assert sorted((c[2], c[3]) for c in calls) == sorted(
+        (r["input"], r["status"] == "ok") for r in rows)
+    assert [r["status"] for r in rows] == ["error", "ok", "ok"]
+
+    def fails(*_):
+        raise KeyError("stop")
+
+    with pytest.raises(KeyError):
+        landing.report(inputs, tmp_path / "out2", samples=500, progress=fails)
+    assert (tmp_path / "out2" / "index.html").is_file()
+
+
+BODIES = ["paper-gymnast", *sorted(str(p) for p in (PROBLEMS / "bodies").glob("*.toml"))]
+
+
+@pytest.mark.parametrize("spec", BODIES)
+def test_body_equals_cli_json(cli, spec):
+    """Issue 10: Problem.body() is the document of `landing body --format
+    json` (both are landing::body::summary), on the built-in de Leva body
+    and the example de Leva and Yeadon bodies."""
+    got = landing.Problem.load(spec).body()
+    assert got == cli.json("body", spec, "--format", "json")
+    assert len(got["shapes"]) >= 2 and got["segments"]
+
+
+def test_body_of_a_problem_without_one_raises_the_clis_message(cli):
+    with pytest.raises(landing.ProblemError) as e:
+        landing.Problem.builtin("paper-double").body()
+    assert str(e.value) == cli.error("body", "paper-double")
+    assert "no [body] section" in str(e.value)
 
 
 def test_stick_curve_is_seeded_and_no_point_beats_the_plan():
