@@ -23,7 +23,7 @@ use super::io::{out_file, write_file, Sink};
 pub struct Args {
     /// Problem file with [takeoff] and [technique] (default: the floor
     /// double back tuck example, relative to the repository root).
-    #[arg(default_value = "problems/flight/floor-double-back-tuck.toml")]
+    #[arg(default_value = "floor-double-back-tuck")]
     problem: String,
     /// Opening time (s after take-off) to fly instead of the problem's
     /// nominal `open_s`; not before the tuck is complete.

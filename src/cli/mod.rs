@@ -31,7 +31,9 @@ pub use failure::Failure;
     about = "Balanced gymnastics landings after Sheets & Hubbard (2007)",
     long_about = "Balanced gymnastics landings after Sheets & Hubbard (2007): the impact-balance \
                   model, landing windows, and the paper's Figs. 4-9.\n\nPROBLEM is a TOML problem \
-                  file or a built-in name: paper-single, paper-double, paper-gymnast."
+                  file or a built-in name: paper-single, paper-double, paper-gymnast, and the \
+                  flight examples floor-double-back-tuck, bar-double-layout, beam-back-tuck, \
+                  floor-front-tuck."
 )]
 pub struct Cli {
     #[command(subcommand)]

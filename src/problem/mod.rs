@@ -534,8 +534,10 @@ pub struct Problem {
 }
 
 /// The built-in problems: `(name, TOML text)`, Tables 1–2 of the paper;
-/// `paper-gymnast` is the double with a de Leva body instead of Fig. 3.
-pub const BUILTIN: [(&str, &str); 3] = [
+/// `paper-gymnast` is the double with a de Leva body instead of Fig. 3;
+/// the four flight examples of `problems/flight/` (illustrative, each
+/// file gives its sources) under their file names.
+pub const BUILTIN: [(&str, &str); 7] = [
     (
         "paper-single",
         include_str!("../../problems/paper-single.toml"),
@@ -547,6 +549,22 @@ pub const BUILTIN: [(&str, &str); 3] = [
     (
         "paper-gymnast",
         include_str!("../../problems/paper-gymnast.toml"),
+    ),
+    (
+        "floor-double-back-tuck",
+        include_str!("../../problems/flight/floor-double-back-tuck.toml"),
+    ),
+    (
+        "bar-double-layout",
+        include_str!("../../problems/flight/bar-double-layout.toml"),
+    ),
+    (
+        "beam-back-tuck",
+        include_str!("../../problems/flight/beam-back-tuck.toml"),
+    ),
+    (
+        "floor-front-tuck",
+        include_str!("../../problems/flight/floor-front-tuck.toml"),
     ),
 ];
 

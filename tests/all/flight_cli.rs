@@ -94,6 +94,18 @@ fn every_example_loads_with_its_flight() {
             f.takeoff.angular_momentum_kg_m2_s < 0.0,
             name == "floor-front-tuck"
         );
+        // Each example is also a built-in under its file name: the same
+        // problem apart from where it came from.
+        let b = Problem::builtin(name).expect("built in");
+        assert_eq!(b.source, *name);
+        assert_eq!(
+            Problem {
+                source: p.source.clone(),
+                ..b
+            },
+            p,
+            "{name}"
+        );
     }
 }
 
