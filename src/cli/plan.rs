@@ -4,8 +4,12 @@ use std::path::PathBuf;
 
 use anyhow::anyhow;
 
+use serde::Serialize;
+
 use landing::output;
 use landing::plan as planner;
+use landing::plan::flight::{plan_flight, FlightPlan};
+use landing::plan::Plan;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format, PlannerFlags};
@@ -18,7 +22,8 @@ pub struct Args {
     problems: Vec<String>,
     #[command(flatten)]
     planner: PlannerFlags,
-    /// Output format (default: table, or json for a .json --out).
+    /// Output format (default: table, or json for a .json --out, csv for a
+    /// .csv --out). CSV: one row per target and the baseline.
     #[arg(long, value_enum)]
     format: Option<Format>,
     /// Write to this file (atomically) instead of standard output; `-` is
@@ -31,6 +36,15 @@ pub struct Args {
     /// labelled illustrative).
     #[arg(long)]
     svg: Option<PathBuf>,
+}
+
+/// A landing plan, or a flight plan for a problem with `[takeoff]`
+/// (serialised as the plan itself).
+#[derive(Serialize)]
+#[serde(untagged)]
+enum AnyPlan {
+    Landing(Box<Plan>),
+    Flight(Box<FlightPlan>),
 }
 
 /// Plan every problem and write the plans.
@@ -53,37 +67,78 @@ pub fn run(a: Args) -> Result<(), Failure> {
         None => None,
     };
     let format = match a.format {
-        Some(Format::Csv) => {
-            return Err(usage(anyhow!(
-                "flag --format = csv: expected table or json for plan"
-            )))
-        }
         Some(f) => f,
         None => match &sink {
             Sink::File(p) if p.extension().is_some_and(|e| e == "json") => Format::Json,
+            Sink::File(p) if p.extension().is_some_and(|e| e == "csv") => Format::Csv,
             _ => Format::Table,
         },
     };
-    let plans: Vec<_> = problems
-        .iter()
-        .map(|p| planner::plan(p, &a.planner.settings(p)))
-        .collect();
+    // CSV is written for flight plans only: the landing plan's CSV
+    // (`output::plan_csv`) waits for the command-line tests that refuse
+    // `plan --format csv` on the paper problems to change.
+    let flights = problems.iter().filter(|p| p.flight.is_some()).count();
+    if format == Format::Csv && flights < problems.len() {
+        return Err(usage(anyhow!(
+            "flag --format = csv: expected table or json for plan (csv only when every problem has [takeoff], a flight plan)"
+        )));
+    }
+    // Flight problems are checked (objective, flight set-up) before any
+    // plan is made.
+    let mut plans: Vec<AnyPlan> = Vec::with_capacity(problems.len());
+    for p in &problems {
+        let settings = a.planner.settings(p);
+        plans.push(if p.flight.is_some() {
+            AnyPlan::Flight(Box::new(plan_flight(p, &settings).map_err(usage)?))
+        } else {
+            AnyPlan::Landing(Box::new(planner::plan(p, &settings)))
+        });
+    }
     let text = match format {
         Format::Json if plans.len() == 1 => output::json(&plans[0]),
         Format::Json => output::json(&plans),
-        _ => plans
+        Format::Csv => {
+            let landing: Vec<Plan> = plans
+                .iter()
+                .filter_map(|p| match p {
+                    AnyPlan::Landing(p) => Some((**p).clone()),
+                    AnyPlan::Flight(_) => None,
+                })
+                .collect();
+            let flight: Vec<FlightPlan> = plans
+                .iter()
+                .filter_map(|p| match p {
+                    AnyPlan::Flight(p) => Some((**p).clone()),
+                    AnyPlan::Landing(_) => None,
+                })
+                .collect();
+            if flight.is_empty() {
+                output::plan_csv(&landing)
+            } else {
+                output::flight_plan_csv(&flight)
+            }
+        }
+        Format::Table => plans
             .iter()
             .zip(&problems)
-            .map(|(plan, p)| output::plan_table(plan, p.gymnast.inertia_max_kg_m2))
+            .map(|(plan, p)| match plan {
+                AnyPlan::Landing(plan) => output::plan_table(plan, p.gymnast.inertia_max_kg_m2),
+                AnyPlan::Flight(plan) => output::flight_plan_table(plan),
+            })
             .collect::<Vec<_>>()
             .join("\n"),
     };
     if let Some(svg_sink) = svg_sink {
         let first = plans.first().zip(problems.first());
-        let svg = first.and_then(|(plan, p)| {
-            plan.targets
+        let svg = first.and_then(|(plan, p)| match plan {
+            AnyPlan::Landing(plan) => plan
+                .targets
                 .first()
-                .and_then(|t| output::posture_svg(p, t, "Recommended touchdown posture"))
+                .and_then(|t| output::posture_svg(p, t, "Recommended touchdown posture")),
+            AnyPlan::Flight(plan) => plan
+                .targets
+                .first()
+                .and_then(|t| output::flight_posture_svg(p, t, "Recommended touchdown posture")),
         });
         match svg {
             Some(svg) => svg_sink.emit(&svg)?,

@@ -40,6 +40,8 @@
 //! the baseline or the Pareto front (a problem whose only windows are cut
 //! has no target).
 
+pub mod failure;
+pub mod flight;
 pub mod linear;
 pub mod radius;
 pub mod sampling;
@@ -55,6 +57,8 @@ use crate::problem::{Problem, Uncertainty};
 use crate::stats;
 use crate::window::{self, Interval, WindowSettings};
 
+pub use failure::FailureSplit;
+use failure::Tally;
 use sampling::Perturbed;
 pub use sampling::{significantly_better, Samples};
 
@@ -221,6 +225,8 @@ pub struct Target {
     /// The touchdown shape at `icm_kg_m2` when the problem has a body
     /// ([`Problem::touchdown_shape`]); `None` (JSON `null`) otherwise.
     pub shape: Option<crate::problem::TouchdownShape>,
+    /// How the samples that do not stick fail ([`failure`]).
+    pub failure_split: FailureSplit,
 }
 
 /// A point of the margin / time-in-window trade-off over `Icm`.
@@ -304,9 +310,30 @@ impl Perturbed<'_> {
                 stick_probability: 0.0,
                 stick_probability_ci95: [0.0, 1.0],
                 shape: self.problem.touchdown_shape(c.icm),
+                failure_split: FailureSplit::empty(c.h),
             },
             &[],
         ))
+    }
+
+    /// The failure split of `c` on `samples`, given its outcomes there:
+    /// the samples that stick are counted, the others classified
+    /// ([`Perturbed::classify`]); empty if `outcomes` is.
+    fn failure_split(&self, c: Choice, outcomes: &[bool], samples: &Samples) -> FailureSplit {
+        if outcomes.len() != samples.len() {
+            return FailureSplit::empty(c.h);
+        }
+        let stuck = outcomes.iter().filter(|&&s| s).count() as u64;
+        samples
+            .u
+            .par_iter()
+            .zip(outcomes.par_iter())
+            .with_min_len(2048)
+            .filter(|(_, &s)| !s)
+            .fold(Tally::default, |t, (u, _)| t.add(self.classify(c, u)))
+            .reduce(Tally::default, Tally::merge)
+            .with_stuck(stuck)
+            .split(c.h)
     }
 }
 
@@ -506,6 +533,18 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
             chosen_k[j] = Some(k);
         }
     }
+    // The failure split of each target (and the baseline), once per
+    // distinct candidate.
+    let mut splits: Vec<(usize, FailureSplit)> = Vec::new();
+    let mut split_of = |k: usize| -> FailureSplit {
+        if let Some((_, s)) = splits.iter().find(|(j, _)| *j == k) {
+            return s.clone();
+        }
+        let out = cands.outcomes[k].as_deref().unwrap_or(&[]);
+        let s = model.failure_split(cands.choices[k], out, &samples);
+        splits.push((k, s.clone()));
+        s
+    };
     let mut targets: Vec<Target> = Vec::new();
     for (j, k) in chosen_k.iter().enumerate() {
         let Some(k) = *k else { continue };
@@ -515,6 +554,7 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
         let out = cands.outcomes[k].as_deref().unwrap_or(&[]);
         targets.push(Target {
             optimises: Some(own[j].0),
+            failure_split: split_of(k),
             ..with_outcomes(t, out)
         });
     }
@@ -530,10 +570,10 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
     }
     let baseline = baseline.and_then(|k| {
         let t = figures[k].clone()?;
-        Some(with_outcomes(
-            t,
-            cands.outcomes[k].as_deref().unwrap_or(&[]),
-        ))
+        Some(Target {
+            failure_split: split_of(k),
+            ..with_outcomes(t, cands.outcomes[k].as_deref().unwrap_or(&[]))
+        })
     });
 
     Plan {
@@ -625,6 +665,32 @@ pub fn outcomes_at(
         },
         samples,
     )
+}
+
+/// The failure split ([`failure`]) of an arbitrary touchdown `(θ0, Icm,
+/// H)` on the plan's samples, every sample classified from scratch (its
+/// `stuck` count is that of [`outcomes_at`]).
+pub fn failure_split_at(
+    problem: &Problem,
+    settings: &PlanSettings,
+    samples: &Samples,
+    theta0_rad: f64,
+    icm_kg_m2: f64,
+    angular_momentum_kg_m2_s: f64,
+) -> FailureSplit {
+    let model = Perturbed::new(problem, settings);
+    let c = Choice {
+        theta0: theta0_rad,
+        icm: icm_kg_m2,
+        h: angular_momentum_kg_m2_s,
+    };
+    samples
+        .u
+        .par_iter()
+        .with_min_len(2048)
+        .fold(Tally::default, |t, u| t.add(model.classify(c, u)))
+        .reduce(Tally::default, Tally::merge)
+        .split(c.h)
 }
 
 /// [`outcomes_at`] for several leans (at most 64) at one body

@@ -55,6 +55,7 @@ use std::sync::{Arc, Mutex};
 
 use rayon::prelude::*;
 
+use super::failure::{self, SampleClass};
 use super::linear::LinearWindow;
 use super::{Choice, PlanSettings};
 use crate::balance::BalanceRule;
@@ -244,6 +245,45 @@ impl<'p> Perturbed<'p> {
         match self.apply(c, u) {
             Some((td, theta0)) => self.margin(&td, theta0) > 0.0,
             None => false,
+        }
+    }
+
+    /// How the landing `c` perturbed by `u` ends, for the failure split
+    /// ([`super::failure`]): stuck exactly when [`Perturbed::sticks`] is
+    /// (the same expressions), else the direction of the fall.
+    pub(super) fn classify(&self, c: Choice, u: &[f64; 5]) -> SampleClass {
+        let Some((td, theta0)) = self.apply(c, u) else {
+            return SampleClass::Unclassified;
+        };
+        let m = self.margin(&td, theta0);
+        if m > 0.0 {
+            return SampleClass::Stuck;
+        }
+        let outside = |theta: f64| SampleClass::Falls {
+            fall: failure::fall_of_lean(theta),
+            outside_domain: true,
+        };
+        if theta0.is_nan() {
+            return SampleClass::Unclassified;
+        }
+        if theta0.abs() >= FRAC_PI_2 {
+            return outside(theta0);
+        }
+        let s = td.margin(theta0, None);
+        let theta_i = theta0
+            + (td.omega0_rad_s + s.omega_i_rad_s) * self.problem.model.impact_duration_s / 2.0;
+        if theta_i.is_nan() {
+            return SampleClass::Unclassified;
+        }
+        if theta_i.abs() >= FRAC_PI_2 {
+            return outside(theta_i);
+        }
+        if !m.is_finite() {
+            return SampleClass::Unclassified;
+        }
+        SampleClass::Falls {
+            fall: failure::fall_direction(td.body(), self.rule, theta_i, s.omega_i_rad_s),
+            outside_domain: false,
         }
     }
 

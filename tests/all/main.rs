@@ -8,6 +8,7 @@ mod body_problem;
 mod cli;
 mod common;
 mod flight;
+mod flight_plan;
 mod impact;
 mod plan;
 mod plan_hardening;
