@@ -1,7 +1,9 @@
 //! Cost of one flight to touchdown (one opening) and of a flight plus its
 //! landing, on the floor double back tuck example of `problems/flight/`
 //! (paper gymnast, de Leva female 1.71 m, 72.5227 kg); and of setting up a
-//! `Flight` (the two transition quadratures) and one opening window.
+//! `Flight` (the two transition quadratures) and one opening window; and a
+//! full flight-coupled plan with 100000 samples, every sample flown, on
+//! each example of `problems/flight/` (both cores, as `landing plan`).
 use criterion::{criterion_group, criterion_main, Criterion};
 use landing::body::{Body, Sex, Shape};
 use landing::flight::{Flight, LandingSettings, OpeningSearch, Takeoff, Technique};
@@ -55,6 +57,27 @@ fn bench(c: &mut Criterion) {
     group.bench_function("floor-double-back-tuck/0.15-1.12", |b| {
         b.iter(|| flight.opening_window(&takeoff, &settings, &OpeningSearch::new(0.15, 1.12)))
     });
+    group.finish();
+
+    let mut group = c.benchmark_group("flight_plan");
+    group.sample_size(10);
+    let settings = landing::plan::PlanSettings::new(landing::BalanceRule::Capture);
+    for name in [
+        "floor-double-back-tuck",
+        "bar-double-layout",
+        "beam-back-tuck",
+        "floor-front-tuck",
+    ] {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("problems/flight")
+            .join(format!("{name}.toml"));
+        let problem = landing::Problem::from_file(&path).expect("example problem");
+        let plan = landing::plan::flight::plan_flight(&problem, &settings).expect("flight plan");
+        eprintln!("{name}: {} flights per plan", plan.flights);
+        group.bench_function(format!("{name}/100000"), |b| {
+            b.iter(|| landing::plan::flight::plan_flight(black_box(&problem), &settings))
+        });
+    }
     group.finish();
 }
 

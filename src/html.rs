@@ -236,7 +236,8 @@ fn targets_table(s: &mut String, plan: &Plan) {
         s,
         "<table><thead><tr><th>rank</th><th class=\"l\">optimises</th><th>θ0 °</th><th>Icm kg m²</th><th>ω0 rad/s</th>\
          <th>window °</th><th>margin °</th><th>± timing ms</th><th>time in window ms</th><th>robust σ</th>\
-         <th>robust σ sampled</th><th>stick %</th><th>95 % interval</th><th class=\"l\">shape</th></tr></thead><tbody>"
+         <th>robust σ sampled</th><th>stick %</th><th>95 % interval</th><th>falls forward %</th><th>falls backward %</th>\
+         <th class=\"l\">shape</th></tr></thead><tbody>"
     );
     for (label, t) in plan
         .targets
@@ -247,7 +248,7 @@ fn targets_table(s: &mut String, plan: &Plan) {
         let _ = writeln!(
             s,
             "<tr><td>{label}</td><td class=\"l\">{}</td><td>{:.2}</td><td>{:.3}</td><td>{:.3}</td><td>{:+.2} … {:+.2}</td>\
-             <td>{:.2}</td><td>{:.2}</td><td>{:.2}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{:.2}–{:.2}</td><td class=\"l\">{}</td></tr>",
+             <td>{:.2}</td><td>{:.2}</td><td>{:.2}</td><td>{}</td><td>{}</td><td>{:.2}</td><td>{:.2}–{:.2}</td><td>{:.2}</td><td>{:.2}</td><td class=\"l\">{}</td></tr>",
             t.optimises.map_or("(paper's conclusion)", |o| o.as_str()),
             t.theta0_deg,
             t.icm_kg_m2,
@@ -262,6 +263,8 @@ fn targets_table(s: &mut String, plan: &Plan) {
             100.0 * t.stick_probability,
             100.0 * t.stick_probability_ci95[0],
             100.0 * t.stick_probability_ci95[1],
+            100.0 * t.failure_split.falls_forward_fraction,
+            100.0 * t.failure_split.falls_backward_fraction,
             t.shape
                 .as_ref()
                 .map_or("—".to_string(), |t| escape(&crate::output::shape_text(t)))

@@ -493,6 +493,7 @@ pub fn plan_table(plan: &crate::plan::Plan, inertia_max_kg_m2: f64) -> String {
     }
     failure_table(
         &mut s,
+        false,
         plan.targets
             .iter()
             .map(|t| (t.rank.to_string(), t.optimises, &t.failure_split))
@@ -550,6 +551,7 @@ fn rotation_words(split: &crate::plan::FailureSplit) -> &'static str {
 /// objective, split), percent of all samples.
 fn failure_table<'a>(
     s: &mut String,
+    flight: bool,
     rows: impl Iterator<
         Item = (
             String,
@@ -562,7 +564,13 @@ fn failure_table<'a>(
     let Some((_, _, first)) = rows.first() else {
         return;
     };
-    let flight = rows.iter().any(|(_, _, f)| f.no_landing > 0);
+    let no_landing = |x: String| {
+        if flight {
+            format!(" {x:>10}")
+        } else {
+            String::new()
+        }
+    };
     let _ = writeln!(
         s,
         "\nfailure split (% of all samples; {}):",
@@ -570,13 +578,13 @@ fn failure_table<'a>(
     );
     let _ = writeln!(
         s,
-        "{:>4} {:<18} {:>8} {:>10} {:>10} {:>10} {:>8} {:>8} {:>8}",
+        "{:>4} {:<18} {:>8} {:>10} {:>10}{} {:>8} {:>8} {:>8}",
         "rank",
         "optimises",
         "stick %",
         "fall fwd %",
         "fall bwd %",
-        if flight { "no land. %" } else { "" },
+        no_landing("no land. %".to_string()),
         "other %",
         "under %",
         "over %"
@@ -592,17 +600,13 @@ fn failure_table<'a>(
         let n = f.samples;
         let _ = writeln!(
             s,
-            "{:>4} {:<18} {:>8} {:>10} {:>10} {:>10} {:>8} {:>8} {:>8}",
+            "{:>4} {:<18} {:>8} {:>10} {:>10}{} {:>8} {:>8} {:>8}",
             label,
             o.map_or("(baseline)", crate::plan::Objective::as_str),
             pct(f.stuck, n),
             pct(f.falls_forward, n),
             pct(f.falls_backward, n),
-            if flight {
-                pct(f.no_landing, n)
-            } else {
-                String::new()
-            },
+            no_landing(pct(f.no_landing, n)),
             pct(f.unclassified, n),
             pct(f.under_rotated, n),
             pct(f.over_rotated, n)
@@ -962,6 +966,7 @@ pub fn flight_plan_table(plan: &crate::plan::flight::FlightPlan) -> String {
     }
     failure_table(
         &mut s,
+        true,
         rows.iter()
             .map(|(l, t)| (l.clone(), t.optimises, &t.failure_split)),
     );

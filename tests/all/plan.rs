@@ -1,7 +1,10 @@
 //! The robust landing planner (src/plan/).
 
 use crate::common::paper;
-use landing::plan::{outcomes_at, plan, significantly_better, PlanSettings, Samples};
+use landing::flight::RotationError;
+use landing::plan::{
+    failure_split_at, outcomes_at, plan, significantly_better, PlanSettings, Samples,
+};
 use landing::problem::Uncertainty;
 use landing::stats::normal_cdf;
 use landing::window::{linspace, window, WindowSettings};
@@ -230,4 +233,104 @@ fn samples_are_the_sequential_normal_pairs() {
         assert_eq!(bits(Samples::new(seed, n).draws()), bits(&expected));
         assert_eq!(bits(Samples::shared(seed, n).draws()), bits(&expected));
     }
+}
+
+/// The failure split of every target and the baseline: its counts add up
+/// to the samples exactly, its `stuck` is the stick count, and a split
+/// recomputed sample by sample from scratch (`failure_split_at`) is the
+/// plan's.
+#[test]
+fn failure_split_counts_add_up() {
+    let s = settings(20_000);
+    let samples = Samples::new(s.seed, s.samples);
+    for name in ["paper-single", "paper-double"] {
+        let p = paper(name);
+        let planned = plan(&p, &s);
+        for t in planned.targets.iter().chain(planned.baseline.as_ref()) {
+            let f = &t.failure_split;
+            let n = s.samples as u64;
+            assert_eq!(f.samples, n);
+            assert_eq!(
+                f.stuck + f.falls_forward + f.falls_backward + f.no_landing + f.unclassified,
+                n,
+                "{name}: {f:?}"
+            );
+            assert_eq!(
+                f.stuck + f.under_rotated + f.over_rotated + f.rotation_unknown,
+                n
+            );
+            assert_eq!(f.no_landing, 0, "no flight, no no-landing");
+            assert_eq!(f.stuck as f64 / n as f64, t.stick_probability);
+            assert_eq!(f.forward_fall_is, RotationError::UnderRotated);
+            // Backward somersault: forward falls are the under-rotations.
+            assert_eq!(f.under_rotated, f.falls_forward);
+            assert_eq!(f.over_rotated, f.falls_backward);
+            let again = failure_split_at(
+                &p,
+                &s,
+                &samples,
+                t.theta0_rad,
+                t.icm_kg_m2,
+                t.angular_momentum_kg_m2_s,
+            );
+            assert_eq!(&again, f, "{name}");
+        }
+    }
+}
+
+/// Moving the target toward under-rotation (θ0 lower: touchdown leaning
+/// further forward, in a backward somersault) makes forward falls
+/// dominate, toward over-rotation backward falls. Half the window width
+/// (2.2–2.3°, results/plan/paper.txt) off the optimum puts the mean lean at
+/// the window edge, so one side takes most of the failures (checked by
+/// more than 3 to 1; at the optimum neither side has 3 times the other).
+#[test]
+fn failure_split_follows_the_rotation_error() {
+    let s = settings(20_000);
+    let samples = Samples::new(s.seed, s.samples);
+    for name in ["paper-single", "paper-double"] {
+        let p = paper(name);
+        let planned = plan(&p, &s);
+        let t = &planned.targets[0];
+        let half = 0.5 * (t.window_max_rad - t.window_min_rad);
+        let at = |theta0: f64| {
+            failure_split_at(
+                &p,
+                &s,
+                &samples,
+                theta0,
+                t.icm_kg_m2,
+                t.angular_momentum_kg_m2_s,
+            )
+        };
+        let (under, over) = (at(t.theta0_rad - half), at(t.theta0_rad + half));
+        assert!(
+            under.falls_forward > 3 * under.falls_backward,
+            "{name}: {under:?}"
+        );
+        assert!(under.under_rotated > 3 * under.over_rotated);
+        assert!(
+            over.falls_backward > 3 * over.falls_forward,
+            "{name}: {over:?}"
+        );
+        let f = &t.failure_split;
+        assert!(f.falls_forward < 3 * f.falls_backward && f.falls_backward < 3 * f.falls_forward);
+    }
+}
+
+/// States outside the model's domain are falls by their lean: a lean of
+/// nearly π/2 forward (θ0 = −1.5 rad) falls forward, outside the domain
+/// for the samples that pass −π/2.
+#[test]
+fn failure_split_outside_the_domain_goes_by_the_lean() {
+    let s = settings(2000);
+    let samples = Samples::new(s.seed, s.samples);
+    let p = paper("paper-double");
+    let h = p.dismount.angular_momentum_kg_m2_s;
+    let f = failure_split_at(&p, &s, &samples, -1.5, 13.05, h);
+    assert_eq!(f.stuck, 0);
+    assert_eq!(f.falls_forward, 2000, "{f:?}");
+    assert!(f.outside_domain > 0);
+    let b = failure_split_at(&p, &s, &samples, 1.5, 13.05, h);
+    assert_eq!(b.falls_backward, 2000, "{b:?}");
 }
