@@ -9,6 +9,7 @@ mod cli;
 mod common;
 mod flight;
 mod flight_cli;
+mod flight_plan;
 mod impact;
 mod plan;
 mod plan_hardening;
