@@ -1,14 +1,26 @@
 //! Comparing dismount strategies: each problem is one strategy (a gymnast,
 //! a dismount and optionally a `[strategy]` touchdown range), planned with
 //! the same settings and ranked by the plan's objective.
+//!
+//! A problem with `[takeoff]` (issue 9) is a **technique**: it is also
+//! flown by the flight planner ([`crate::plan::flight`]), and its flight
+//! plan's best target is what is ranked — tuck against pike in the air,
+//! layout against piked landing, single against double, each with the
+//! opening time chosen for it under the same physical uncertainty. When
+//! every ranked strategy is a technique they are ranked by the flight
+//! plan's objective; a technique and a touchdown-only strategy meet on
+//! stick probability alone (the one figure both planners measure, each
+//! under its own uncertainty model: read such a ranking with care).
 
 use std::fmt::Write as _;
 
 use serde::Serialize;
 
 use crate::charts;
+use crate::flight::Arrival;
 use crate::fmt::num;
 use crate::output::printable;
+use crate::plan::flight::{compare_flight_targets, plan_flight, FlightPlan, FlightTarget};
 use crate::plan::{self, Plan, PlanSettings, StickPoint, Target};
 use crate::plot::{self, PlotError};
 use crate::problem::Problem;
@@ -29,17 +41,38 @@ pub struct StrategyPlan {
     /// The recommended touchdown posture (SVG, [`crate::output::posture_svg`]),
     /// when there is a target.
     pub posture: Option<String>,
+    /// The flight plan, for a problem with `[takeoff]`.
+    pub flight: Option<FlightPlan>,
+    /// Its flight strip (SVG, [`flight_strip`]) at the best target, or at
+    /// the baseline when there is no target.
+    pub strip: Option<String>,
 }
 
 impl StrategyPlan {
-    /// Plan one strategy.
-    pub fn compute(problem: &Problem, settings: &PlanSettings) -> StrategyPlan {
+    /// Plan one strategy; for a problem with `[takeoff]` also its flight
+    /// (an error there, e.g. an objective the flight planner does not have,
+    /// is the strategy's error).
+    pub fn compute(problem: &Problem, settings: &PlanSettings) -> Result<StrategyPlan, String> {
+        let flight = match problem.flight {
+            Some(_) => Some(plan_flight(problem, settings).map_err(|e| e.to_string())?),
+            None => None,
+        };
         let plan = plan::plan(problem, settings);
-        let posture = plan
-            .targets
-            .first()
-            .and_then(|t| crate::output::posture_svg(problem, t, &problem.name));
-        StrategyPlan {
+        let posture = match &flight {
+            Some(f) => f
+                .targets
+                .first()
+                .and_then(|t| crate::output::flight_posture_svg(problem, t, &problem.name)),
+            None => plan
+                .targets
+                .first()
+                .and_then(|t| crate::output::posture_svg(problem, t, &problem.name)),
+        };
+        let strip = flight.as_ref().and_then(|f| {
+            let t = f.targets.first().unwrap_or(&f.baseline);
+            flight_strip(problem, t, &problem.name)
+        });
+        Ok(StrategyPlan {
             plan,
             posture,
             windows: window::touchdown_band(
@@ -49,8 +82,54 @@ impl StrategyPlan {
                 &settings.window,
             ),
             stick_curve: plan::stick_curve(problem, settings, CURVE_POINTS),
+            flight,
+            strip,
+        })
+    }
+
+    /// The best target's stick probability: the flight plan's for a
+    /// technique, else the landing plan's.
+    pub fn best_stick_probability(&self) -> Option<f64> {
+        match &self.flight {
+            Some(f) => f.targets.first().map(|t| t.stick_probability),
+            None => self.plan.targets.first().map(|t| t.stick_probability),
         }
     }
+}
+
+/// The flight strip of a flight target (SVG, [`crate::flight::figure::flight_svg`]):
+/// stick figures every 0.1 s from take-off with the target's landing shape,
+/// `H` and opening time, the opening marked, the touchdown posture with the
+/// edges of its `θ0` window as ghosts. `None` for a problem without a flight.
+pub fn flight_strip(problem: &Problem, t: &FlightTarget, title: &str) -> Option<String> {
+    let pf = problem.flight.as_ref()?;
+    let flight = problem.flight_at(t.s)?.ok()?;
+    let takeoff = crate::flight::Takeoff {
+        angular_momentum_kg_m2_s: t.angular_momentum_kg_m2_s,
+        ..pf.takeoff
+    };
+    let ghosts: Vec<f64> = match flight.fly_unchecked(&takeoff, t.open_s) {
+        Arrival::Touchdown(td) => flight
+            .theta0_window(&td, &problem.landing_settings())
+            .iter()
+            .flat_map(|i| {
+                [
+                    (!i.cut_below).then_some(i.theta0_min_rad),
+                    (!i.cut_above).then_some(i.theta0_max_rad),
+                ]
+            })
+            .flatten()
+            .collect(),
+        Arrival::NoLanding(_) => Vec::new(),
+    };
+    Some(crate::flight::figure::flight_svg(
+        &flight,
+        &takeoff,
+        t.open_s,
+        0.1,
+        &ghosts,
+        &printable(&format!("{title} — open at {:.1} ms", 1e3 * t.open_s)),
+    ))
 }
 
 /// One strategy of a comparison: planned, or the message of what stopped it
@@ -71,7 +150,7 @@ impl StrategyResult {
         StrategyResult {
             source: problem.source.clone(),
             name: problem.name.clone(),
-            outcome: Ok(Box::new(StrategyPlan::compute(problem, settings))),
+            outcome: StrategyPlan::compute(problem, settings).map(Box::new),
         }
     }
 
@@ -80,9 +159,30 @@ impl StrategyResult {
         self.outcome.as_deref().ok()
     }
 
-    /// The best target, if the strategy was planned and has one.
+    /// The best target, if the strategy was planned and has one (for a
+    /// technique: the landing plan's on its derived dismount, shown beside
+    /// [`StrategyResult::best_flight`]).
     pub fn best(&self) -> Option<&Target> {
         self.planned().and_then(|s| s.plan.targets.first())
+    }
+
+    /// The flight plan's best target, for a technique that has one.
+    pub fn best_flight(&self) -> Option<&FlightTarget> {
+        self.planned()
+            .and_then(|s| s.flight.as_ref())
+            .and_then(|f| f.targets.first())
+    }
+
+    /// The flight plan's baseline (the problem's own technique).
+    pub fn baseline_flight(&self) -> Option<&FlightTarget> {
+        self.planned()
+            .and_then(|s| s.flight.as_ref())
+            .map(|f| &f.baseline)
+    }
+
+    /// `true` for a problem with `[takeoff]` that was planned.
+    pub fn is_technique(&self) -> bool {
+        self.planned().is_some_and(|s| s.flight.is_some())
     }
 
     /// The baseline, if the strategy was planned and has one.
@@ -94,8 +194,11 @@ impl StrategyResult {
     pub fn status(&self) -> &'static str {
         match &self.outcome {
             Err(_) => "error",
-            Ok(s) if s.plan.targets.is_empty() => "no target",
-            Ok(_) => "ok",
+            Ok(s) => match &s.flight {
+                Some(f) if f.targets.is_empty() => "no target",
+                None if s.plan.targets.is_empty() => "no target",
+                _ => "ok",
+            },
         }
     }
 
@@ -105,9 +208,9 @@ impl StrategyResult {
     }
 }
 
-/// Ranks (1 = best) by the plan objective of each strategy's best target;
-/// strategies with no target come next, failed strategies last; ties keep
-/// the input order.
+/// Ranks (1 = best) by the plan objective of each strategy's best target
+/// (module docs for techniques); strategies with no target come next,
+/// failed strategies last; ties keep the input order.
 pub fn ranks(strategies: &[StrategyResult]) -> Vec<usize> {
     let mut order: Vec<usize> = (0..strategies.len()).collect();
     let best = |k: usize| {
@@ -115,19 +218,45 @@ pub fn ranks(strategies: &[StrategyResult]) -> Vec<usize> {
         s.planned()
             .and_then(|p| s.best().map(|t| (p.plan.objective, t)))
     };
+    let techniques = strategies.iter().filter(|s| s.is_technique()).count();
+    let touchdowns = strategies
+        .iter()
+        .filter(|s| s.planned().is_some() && !s.is_technique())
+        .count();
+    let stick = |k: usize| {
+        strategies[k]
+            .planned()
+            .and_then(StrategyPlan::best_stick_probability)
+    };
+    let compare = |a: usize, b: usize| {
+        if techniques > 0 && touchdowns == 0 {
+            let objective = strategies[a].planned().map(|p| p.plan.objective);
+            match (
+                objective,
+                strategies[a].best_flight(),
+                strategies[b].best_flight(),
+            ) {
+                (Some(o), Some(x), Some(y)) => compare_flight_targets(o, x, y),
+                _ => std::cmp::Ordering::Equal,
+            }
+        } else if techniques > 0 {
+            match (stick(a), stick(b)) {
+                (Some(x), Some(y)) => y.total_cmp(&x),
+                _ => std::cmp::Ordering::Equal,
+            }
+        } else {
+            match (best(a), best(b)) {
+                (Some((objective, x)), Some((_, y))) => plan::compare_targets(objective, x, y),
+                _ => std::cmp::Ordering::Equal,
+            }
+        }
+    };
     let class = |k: usize| match strategies[k].status() {
         "ok" => 0,
         "no target" => 1,
         _ => 2,
     };
-    order.sort_by(|&a, &b| {
-        class(a)
-            .cmp(&class(b))
-            .then_with(|| match (best(a), best(b)) {
-                (Some((objective, x)), Some((_, y))) => plan::compare_targets(objective, x, y),
-                _ => std::cmp::Ordering::Equal,
-            })
-    });
+    order.sort_by(|&a, &b| class(a).cmp(&class(b)).then_with(|| compare(a, b)));
     let mut rank = vec![0; strategies.len()];
     for (r, k) in order.into_iter().enumerate() {
         rank[k] = r + 1;
@@ -144,6 +273,10 @@ struct Row<'a> {
     error: Option<&'a str>,
     target: Option<&'a Target>,
     baseline: Option<&'a Target>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    flight_target: Option<&'a FlightTarget>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    flight_baseline: Option<&'a FlightTarget>,
 }
 
 #[derive(Serialize)]
@@ -154,7 +287,9 @@ struct Doc<'a> {
 /// `{"strategies": [{"problem", "name", "rank", "status", "error", "target",
 /// "baseline"}]}` in input order; `target` and `baseline` exactly as
 /// `landing plan` reports (`null` for a failed strategy, whose `error` holds
-/// the message).
+/// the message). A technique (a problem with `[takeoff]`) adds
+/// `flight_target` and `flight_baseline` as its flight plan reports them
+/// (`target` is then the landing plan of its derived dismount).
 pub fn json(strategies: &[StrategyResult]) -> String {
     let rank = ranks(strategies);
     crate::output::json(&Doc {
@@ -169,6 +304,8 @@ pub fn json(strategies: &[StrategyResult]) -> String {
                 error: s.error(),
                 target: s.best(),
                 baseline: s.baseline(),
+                flight_target: s.best_flight(),
+                flight_baseline: s.baseline_flight(),
             })
             .collect(),
     })
@@ -201,6 +338,19 @@ pub fn csv(strategies: &[StrategyResult]) -> String {
         "hip_flexion_rad",
         "knee_flexion_rad",
         "shoulder_flexion_rad",
+        "flight_open_s",
+        "flight_opening_window_ms",
+        "flight_angular_momentum_kg_m2_s",
+        "flight_s",
+        "flight_stick_probability",
+        "flight_stick_probability_ci95_lo",
+        "flight_stick_probability_ci95_hi",
+        "flight_baseline_stick_probability",
+        "flight_falls_forward_fraction",
+        "flight_falls_backward_fraction",
+        "flight_no_landing_fraction",
+        "flight_under_rotated_fraction",
+        "flight_over_rotated_fraction",
     ];
     let mut rows: Vec<Vec<String>> = Vec::new();
     let opt = |x: Option<f64>| x.map(num).unwrap_or_default();
@@ -230,6 +380,23 @@ pub fn csv(strategies: &[StrategyResult]) -> String {
         ]);
         if let Some(row) = rows.last_mut() {
             row.extend(crate::output::shape_cells(t.and_then(|t| t.shape.as_ref())));
+            let ft = s.best_flight();
+            let g = |g: fn(&FlightTarget) -> f64| ft.map(|t| num(g(t))).unwrap_or_default();
+            row.extend([
+                g(|t| t.open_s),
+                opt(ft.and_then(|t| t.opening_interval.map(|i| i.width_ms()))),
+                g(|t| t.angular_momentum_kg_m2_s),
+                opt(ft.and_then(|t| t.s)),
+                g(|t| t.stick_probability),
+                g(|t| t.stick_probability_ci95[0]),
+                g(|t| t.stick_probability_ci95[1]),
+                opt(s.baseline_flight().map(|b| b.stick_probability)),
+                g(|t| t.failure_split.falls_forward_fraction),
+                g(|t| t.failure_split.falls_backward_fraction),
+                g(|t| t.failure_split.no_landing_fraction),
+                g(|t| t.failure_split.under_rotated_fraction),
+                g(|t| t.failure_split.over_rotated_fraction),
+            ]);
         }
     }
     crate::output::csv_text(&header, rows)
@@ -273,6 +440,44 @@ pub fn table(strategies: &[StrategyResult]) -> String {
             let _ = writeln!(s, "{:>4}  {:<44} error: {}", rank[k], name, printable(e));
             continue;
         }
+        if st.is_technique() {
+            // A technique's row is its flight plan's best target (the
+            // landing-plan columns do not apply: docs in the block below).
+            match st.best_flight() {
+                Some(t) => {
+                    let base = st
+                        .baseline_flight()
+                        .map_or(f64::NAN, |b| b.stick_probability);
+                    let (theta, icm, omega) =
+                        t.touchdown.map_or((f64::NAN, f64::NAN, f64::NAN), |td| {
+                            (td.theta0_rad.to_degrees(), td.icm_kg_m2, td.omega0_rad_s)
+                        });
+                    let _ = writeln!(
+                        s,
+                        "{:>4}  {:<44} {:>7.2} {:>9.3} {:>8.3} {:>8} {:>9} {:>8} {:>9.2} {:>8.2} {:>+9.2}",
+                        rank[k],
+                        name,
+                        theta,
+                        icm,
+                        omega,
+                        "flight",
+                        "-",
+                        "-",
+                        100.0 * t.stick_probability,
+                        100.0 * base,
+                        100.0 * (t.stick_probability - base)
+                    );
+                }
+                None => {
+                    let _ = writeln!(
+                        s,
+                        "{:>4}  {:<44} no target: no opening time in the range sticks",
+                        rank[k], name
+                    );
+                }
+            }
+            continue;
+        }
         match st.best() {
             Some(t) => {
                 let base = st.baseline().map_or(f64::NAN, |b| b.stick_probability);
@@ -298,6 +503,76 @@ pub fn table(strategies: &[StrategyResult]) -> String {
                     "{:>4}  {:<44} no target: no balanceable landing",
                     rank[k], name
                 );
+            }
+        }
+    }
+    let techniques: Vec<usize> = {
+        let mut t: Vec<usize> = (0..strategies.len())
+            .filter(|&k| strategies[k].is_technique())
+            .collect();
+        t.sort_by_key(|&k| rank[k]);
+        t
+    };
+    if !techniques.is_empty() {
+        let _ = writeln!(
+            s,
+            "\ntechniques (problems with [takeoff]: their rows above are the flight plan's best target, \
+             every sample flown; open ms after take-off{}):",
+            if techniques.len() < strategies.iter().filter(|s| s.planned().is_some()).count() {
+                ", meeting the touchdown-only strategies on stick probability"
+            } else {
+                ""
+            }
+        );
+        let _ = writeln!(
+            s,
+            "{:>4}  {:<44} {:>8} {:>9} {:>9} {:>6} {:>9} {:>8} {:>8} {:>8} {:>8}",
+            "rank",
+            "technique",
+            "open ms",
+            "window ms",
+            "H kgm²/s",
+            "s",
+            "stick %",
+            "base %",
+            "under %",
+            "over %",
+            "no l. %"
+        );
+        for k in techniques {
+            let st = &strategies[k];
+            let name: String = printable(&st.name).chars().take(44).collect();
+            let base = st
+                .baseline_flight()
+                .map_or(f64::NAN, |b| b.stick_probability);
+            match st.best_flight() {
+                Some(t) => {
+                    let f = &t.failure_split;
+                    let _ = writeln!(
+                        s,
+                        "{:>4}  {:<44} {:>8.1} {:>9.2} {:>9.2} {:>6} {:>9.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2}",
+                        rank[k],
+                        name,
+                        1e3 * t.open_s,
+                        t.opening_interval.map_or(0.0, |i| i.width_ms()),
+                        t.angular_momentum_kg_m2_s,
+                        t.s.map_or("-".to_string(), |x| format!("{x:.3}")),
+                        100.0 * t.stick_probability,
+                        100.0 * base,
+                        100.0 * f.under_rotated_fraction,
+                        100.0 * f.over_rotated_fraction,
+                        100.0 * f.no_landing_fraction
+                    );
+                }
+                None => {
+                    let _ = writeln!(
+                        s,
+                        "{:>4}  {:<44} no target: no opening time in the range sticks (baseline {:.2} %)",
+                        rank[k],
+                        name,
+                        100.0 * base
+                    );
+                }
             }
         }
     }
@@ -380,5 +655,35 @@ pub fn svgs(strategies: &[StrategyResult]) -> Result<Vec<(String, String)>, Plot
             crate::output::svg_row(&postures),
         ));
     }
+    let strips: Vec<String> = planned
+        .iter()
+        .filter_map(|(_, _, p)| p.strip.clone())
+        .collect();
+    if !strips.is_empty() {
+        out.push(("compare-flights.svg".to_string(), svg_column(&strips)));
+    }
     Ok(out)
+}
+
+/// Several SVG documents one above the other in one (each nested at its own
+/// height, read from its `height="…"`).
+pub fn svg_column(items: &[String]) -> String {
+    let size = |svg: &str, attr: &str| -> f64 {
+        let key = format!("{attr}=\"");
+        svg.find(&key)
+            .and_then(|i| svg[i + key.len()..].split('"').next()?.parse().ok())
+            .unwrap_or(0.0)
+    };
+    let width = items.iter().map(|s| size(s, "width")).fold(0.0, f64::max);
+    let height: f64 = items.iter().map(|s| size(s, "height")).sum();
+    let mut out = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" viewBox=\"0 0 {width:.0} {height:.0}\">\n"
+    );
+    let mut y = 0.0;
+    for svg in items {
+        out.push_str(&svg.replacen("<svg ", &format!("<svg x=\"0\" y=\"{y:.0}\" "), 1));
+        y += size(svg, "height");
+    }
+    out.push_str("</svg>\n");
+    out
 }

@@ -10,6 +10,7 @@ use serde::Serialize;
 use crate::charts;
 use crate::fmt::num;
 use crate::output::printable;
+use crate::plan::flight::{plan_flight, FlightPlan};
 use crate::plan::{self, Plan, PlanSettings, Target};
 use crate::plot::{self, PlotError};
 use crate::problem::Problem;
@@ -26,11 +27,23 @@ pub struct ProblemReport {
     pub plan: Plan,
     /// Its landing band over the touchdown `Icm` range.
     pub windows: Vec<Window>,
+    /// Its flight plan, for a problem with `[takeoff]` (issue 9).
+    pub flight: Option<FlightPlan>,
 }
 
 impl ProblemReport {
-    /// Plan the problem and compute its band, once each.
-    pub fn compute(problem: Problem, input_text: String, settings: &PlanSettings) -> Self {
+    /// Plan the problem (and its flight, if it has one) and compute its
+    /// band, once each; a flight-planner error (e.g. `--objective robust`
+    /// on a flight problem) is the problem's error.
+    pub fn compute(
+        problem: Problem,
+        input_text: String,
+        settings: &PlanSettings,
+    ) -> Result<Self, String> {
+        let flight = match problem.flight {
+            Some(_) => Some(plan_flight(&problem, settings).map_err(|e| e.to_string())?),
+            None => None,
+        };
         let windows = window::touchdown_band(
             &problem,
             settings.rule,
@@ -38,12 +51,13 @@ impl ProblemReport {
             &settings.window,
         );
         let plan = plan::plan(&problem, settings);
-        ProblemReport {
+        Ok(ProblemReport {
             problem,
             input_text,
             plan,
             windows,
-        }
+            flight,
+        })
     }
 }
 
@@ -121,11 +135,43 @@ pub fn page(entry: &Entry) -> Result<String, PlotError> {
         plan.seed,
         plan.rule.as_str()
     );
+    if let Some(f) = &r.flight {
+        // The flight plan's recommendation leads: it is in the gymnast's
+        // own controls (its sentence as `landing plan` prints it).
+        let table = crate::output::flight_plan_table(f);
+        match (
+            f.targets.first(),
+            table.lines().find_map(|l| l.strip_prefix("recommended: ")),
+        ) {
+            (Some(best), Some(sentence)) => {
+                let _ = writeln!(
+                    s,
+                    "<p><b>Recommended technique:</b> {} (95 % interval {:.1}–{:.1} %)</p>",
+                    escape(sentence),
+                    100.0 * best.stick_probability_ci95[0],
+                    100.0 * best.stick_probability_ci95[1]
+                );
+            }
+            _ => {
+                let _ = writeln!(
+                    s,
+                    "<p><b>No technique target:</b> no opening time in the range {}–{} s sticks.</p>",
+                    num(f.open_range_s[0]),
+                    num(f.open_range_s[1])
+                );
+            }
+        }
+    }
+    let lead = if r.flight.is_some() {
+        "Landing plan of the derived touchdown state"
+    } else {
+        "Recommended"
+    };
     match plan.targets.first() {
         Some(best) => {
             let _ = writeln!(
                 s,
-                "<p><b>Recommended:</b> {} (95 % interval {:.1}–{:.1} %)</p>",
+                "<p><b>{lead}:</b> {} (95 % interval {:.1}–{:.1} %)</p>",
                 escape(&crate::output::recommendation(
                     best,
                     r.problem.gymnast.inertia_max_kg_m2
@@ -137,6 +183,10 @@ pub fn page(entry: &Entry) -> Result<String, PlotError> {
         None => {
             let _ = writeln!(s, "<p><b>No target:</b> no balanceable landing exists for this gymnast and dismount.</p>");
         }
+    }
+
+    if let Some(f) = &r.flight {
+        flight_section(&mut s, r, f);
     }
 
     // Figures: the band with the targets (Fig. 4), width and time (Figs. 8–9).
@@ -231,6 +281,32 @@ pub fn page(entry: &Entry) -> Result<String, PlotError> {
     Ok(s)
 }
 
+/// A flight problem's section: its flight plan (the gymnast's own controls,
+/// every sample flown), the flight strip at the best target and the table.
+fn flight_section(s: &mut String, r: &ProblemReport, f: &FlightPlan) {
+    let _ = writeln!(s, "<h2>Flight plan: when to open, which landing shape</h2>");
+    let _ = writeln!(
+        s,
+        "<p>This problem starts at take-off (<code>[takeoff]</code>): every Monte Carlo sample flies \
+         from a perturbed take-off and opening time to its touchdown. The landing-plan sections below \
+         are for its derived touchdown state (docs/model.md §11.8).</p>"
+    );
+    let best = f.targets.first().unwrap_or(&f.baseline);
+    if let Some(svg) = crate::compare::flight_strip(&r.problem, best, &r.problem.name) {
+        let _ = writeln!(s, "<div class=\"fig\">{svg}</div>");
+    }
+    if let Some(svg) = f.targets.first().and_then(|t| {
+        crate::output::flight_posture_svg(&r.problem, t, "Recommended touchdown posture")
+    }) {
+        let _ = writeln!(s, "<div class=\"fig\">{svg}</div>");
+    }
+    let _ = writeln!(
+        s,
+        "<pre>{}</pre>",
+        escape(&crate::output::flight_plan_table(f))
+    );
+}
+
 fn targets_table(s: &mut String, plan: &Plan) {
     let _ = writeln!(
         s,
@@ -310,6 +386,16 @@ pub struct SummaryRow {
     pub baseline_stick_probability: Option<f64>,
     /// The best target's touchdown shape, when the problem has a body.
     pub shape: Option<crate::problem::TouchdownShape>,
+    /// A flight problem's best technique: opening time after take-off (s).
+    pub flight_open_s: Option<f64>,
+    /// Its stick probability, every sample flown.
+    pub flight_stick_probability: Option<f64>,
+    /// The problem's own technique's.
+    pub flight_baseline_stick_probability: Option<f64>,
+    /// Fraction of all samples under-rotated (falls or no landing).
+    pub flight_under_rotated_fraction: Option<f64>,
+    /// Fraction over-rotated.
+    pub flight_over_rotated_fraction: Option<f64>,
 }
 
 /// One summary row per entry, in entry order.
@@ -318,12 +404,20 @@ pub fn summary(entries: &[Entry]) -> Vec<SummaryRow> {
         .iter()
         .map(|e| {
             let (status, error, r) = match &e.outcome {
-                Ok(r) if r.plan.targets.is_empty() => ("no target", None, Some(r)),
+                Ok(r) if r.flight.as_ref().is_some_and(|f| f.targets.is_empty()) => {
+                    ("no target", None, Some(r))
+                }
+                Ok(r) if r.flight.is_none() && r.plan.targets.is_empty() => {
+                    ("no target", None, Some(r))
+                }
                 Ok(r) => ("ok", None, Some(r)),
                 Err(msg) => ("error", Some(msg.clone()), None),
             };
             let t = r.and_then(|r| r.plan.targets.first());
             let f = |g: fn(&Target) -> f64| t.map(g);
+            let ft = r
+                .and_then(|r| r.flight.as_ref())
+                .and_then(|f| f.targets.first());
             SummaryRow {
                 input: e.input.clone(),
                 page: e.page.clone(),
@@ -344,6 +438,13 @@ pub fn summary(entries: &[Entry]) -> Vec<SummaryRow> {
                     .and_then(|r| r.plan.baseline.as_ref())
                     .map(|b| b.stick_probability),
                 shape: t.and_then(|t| t.shape),
+                flight_open_s: ft.map(|t| t.open_s),
+                flight_stick_probability: ft.map(|t| t.stick_probability),
+                flight_baseline_stick_probability: r
+                    .and_then(|r| r.flight.as_ref())
+                    .map(|f| f.baseline.stick_probability),
+                flight_under_rotated_fraction: ft.map(|t| t.failure_split.under_rotated_fraction),
+                flight_over_rotated_fraction: ft.map(|t| t.failure_split.over_rotated_fraction),
             }
         })
         .collect()
@@ -372,6 +473,11 @@ pub fn summary_csv(rows: &[SummaryRow]) -> String {
         "hip_flexion_rad",
         "knee_flexion_rad",
         "shoulder_flexion_rad",
+        "flight_open_s",
+        "flight_stick_probability",
+        "flight_baseline_stick_probability",
+        "flight_under_rotated_fraction",
+        "flight_over_rotated_fraction",
     ];
     let o = |x: Option<f64>| x.map(num).unwrap_or_default();
     let lines = rows.iter().map(|r| {
@@ -395,6 +501,13 @@ pub fn summary_csv(rows: &[SummaryRow]) -> String {
         ]
         .into_iter()
         .chain(crate::output::shape_cells(r.shape.as_ref()))
+        .chain([
+            o(r.flight_open_s),
+            o(r.flight_stick_probability),
+            o(r.flight_baseline_stick_probability),
+            o(r.flight_under_rotated_fraction),
+            o(r.flight_over_rotated_fraction),
+        ])
         .collect::<Vec<_>>()
     });
     crate::output::csv_text(&header, lines)
@@ -438,7 +551,8 @@ pub fn index(rows: &[SummaryRow]) -> String {
         s,
         "<table id=\"summary\"><thead><tr><th class=\"l\">problem</th><th class=\"l\">status</th><th>θ0 °</th>\
          <th>Icm kg m²</th><th>ω0 rad/s</th><th>margin °</th><th>± timing ms</th><th>time in window ms</th>\
-         <th>robust σ</th><th>stick %</th><th>baseline %</th><th class=\"l\">shape</th></tr></thead><tbody>"
+         <th>robust σ</th><th>stick %</th><th>baseline %</th><th class=\"l\">shape</th>\
+         <th>open ms</th><th>flight stick %</th><th>flight baseline %</th></tr></thead><tbody>"
     );
     let cell = |x: Option<f64>, scale: f64, digits: usize| match x {
         Some(v) => format!("<td data-v=\"{}\">{:.*}</td>", num(v), digits, scale * v),
@@ -457,7 +571,7 @@ pub fn index(rows: &[SummaryRow]) -> String {
         };
         let _ = writeln!(
             s,
-            "<tr{class}><td class=\"l\" data-v=\"{}\"><a href=\"{}\">{}</a></td><td class=\"l\" data-v=\"{}\">{}</td>{}{}{}{}{}{}{}{}{}<td class=\"l\" data-v=\"{}\">{}</td></tr>",
+            "<tr{class}><td class=\"l\" data-v=\"{}\"><a href=\"{}\">{}</a></td><td class=\"l\" data-v=\"{}\">{}</td>{}{}{}{}{}{}{}{}{}<td class=\"l\" data-v=\"{}\">{}</td>{}{}{}</tr>",
             escape(&label),
             escape(&r.page),
             escape(&label),
@@ -476,6 +590,9 @@ pub fn index(rows: &[SummaryRow]) -> String {
             r.shape
                 .as_ref()
                 .map_or(String::new(), |t| escape(&crate::output::shape_text(t))),
+            cell(r.flight_open_s, 1e3, 1),
+            cell(r.flight_stick_probability, 100.0, 2),
+            cell(r.flight_baseline_stick_probability, 100.0, 2),
         );
     }
     let _ = writeln!(s, "</tbody></table>\n{SORT_SCRIPT}</body></html>");

@@ -324,7 +324,7 @@ pub fn problem_page(
         let text = files::read_regular(path)?;
         let problem = Problem::from_toml_str(&text, input).map_err(|e| e.to_string())?;
         let settings = settings(&problem);
-        let report = ProblemReport::compute(problem, text, &settings);
+        let report = ProblemReport::compute(problem, text, &settings)?;
         finite_plan(&report.plan)
             .and_then(|()| finite_windows(&report.windows))
             .map_err(|e| format!("{input}: {e}"))?;
@@ -397,7 +397,7 @@ pub fn compare(problems: &[Problem], settings: Settings<'_>) -> Vec<StrategyResu
         .map(|p| {
             let settings = settings(p);
             let outcome = isolated(&p.source, || {
-                let s = StrategyPlan::compute(p, &settings);
+                let s = StrategyPlan::compute(p, &settings)?;
                 finite_plan(&s.plan)
                     .and_then(|()| finite_windows(&s.windows))
                     .map_err(|e| format!("{}: {e}", p.source))?;

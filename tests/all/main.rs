@@ -15,4 +15,5 @@ mod plan;
 mod plan_hardening;
 mod problem;
 mod reproduction;
+mod techniques;
 mod windows;
