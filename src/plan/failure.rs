@@ -2,7 +2,7 @@
 //! that do not stick fail — falling forward (past the toe) or backward
 //! (past the heel), or, after a flight, not landing at all — and what that
 //! means for the somersault: under- or over-rotation
-//! ([`RotationError`]; docs/model.md §6.10).
+//! ([`RotationError`]; docs/model.md §11.9).
 //!
 //! Every sample of a plan is counted in exactly one class, so
 //! `stuck + falls_forward + falls_backward + no_landing + unclassified =

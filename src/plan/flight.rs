@@ -1,6 +1,6 @@
 //! The flight-coupled planner (project issue 9): `landing plan` on a
 //! problem with `[takeoff]` and `[technique]`, in the gymnast's own
-//! controls (docs/model.md §11.8).
+//! controls (docs/model.md §11.9).
 //!
 //! # Decision variables
 //!
@@ -44,13 +44,20 @@
 //! 2. Every candidate is screened on the first `m = min(n, max(1000,
 //!    n/20))` samples; around the best grid point a 3 × 3 grid at half the
 //!    spacing (ranged variables only) is screened too.
-//! 3. At the best two `(s, H)`, `open_s` is scanned at 9 interior points of
-//!    its clipped interval and refined by a compass search (halving steps
-//!    down to 1/80 of the interval), on the screening samples.
-//! 4. Those two are evaluated on all samples, and the better one polished
-//!    on all samples by steps of 1/80 of its interval (at most 4 more
-//!    evaluations, moving only on a strictly larger count). Its count is
-//!    every sample's.
+//! 3. At the best two `(s, H)`, `open_s` is scanned at 11 points of its
+//!    clipped interval (ends included) on the screening samples; the best
+//!    point and the vertex of the least-squares parabola through the 11
+//!    counts (the stick probability is smooth and peaked in `open_s`; with
+//!    common random numbers the fit's noise is that of paired differences)
+//!    are proposed.
+//! 4. The proposals, the margin and time targets and the baseline are
+//!    evaluated on all samples; the best of them whose `open_s` lies in a
+//!    clipped interval is polished on all samples by compass steps of 1/40
+//!    then 1/80 of its interval (at most 4 more evaluations, moving only on
+//!    a strictly larger count). The stick target is the best of every
+//!    choice evaluated on all samples, so no target (nor the baseline, when
+//!    it lies in the window) sticks more often; its count is every
+//!    sample's.
 //!
 //! Ties are broken towards the earlier candidate in this order, so the same
 //! seed gives the same plan (tested).
@@ -477,6 +484,9 @@ impl<'p> Model<'p> {
 struct Evaluated {
     choices: Vec<Choice>,
     classes: Vec<Vec<SampleClass>>,
+    /// Evaluated choices whose `open_s` lies in a clipped interval: the
+    /// stick target is the best of them.
+    in_window: Vec<(usize, Clipped)>,
 }
 
 impl Evaluated {
@@ -625,13 +635,15 @@ fn plan_with(
         }
     }
 
-    // 3. open_s at the best two (s, H): scan and compass on the screening samples.
+    // 3. open_s at the best two (s, H), on the screening samples: 11
+    //    points over the clipped interval, and the vertex of the
+    //    least-squares parabola through their counts.
     let mut order: Vec<usize> = (0..points.len()).filter(|&i| scores[i].is_some()).collect();
     order.sort_by(|&a, &b| {
         let (ka, kb) = (scores[a].map_or(0, |x| x.1), scores[b].map_or(0, |x| x.1));
         kb.cmp(&ka).then(a.cmp(&b))
     });
-    let mut finalists: Vec<(Choice, Clipped)> = Vec::new();
+    let mut proposals: Vec<(Choice, Clipped)> = Vec::new();
     for &i in order.iter().take(2) {
         let p = &points[i];
         let Some((j, _)) = scores[i] else { continue };
@@ -642,79 +654,38 @@ fn plan_with(
             open,
         };
         let width = iv.hi - iv.lo;
-        let mut best = (
-            0.5 * (iv.lo + iv.hi),
-            model.count(at(0.5 * (iv.lo + iv.hi)), screen),
-        );
-        if width > 0.0 {
-            for q in 1..=9 {
-                let o = iv.lo + width * q as f64 / 10.0;
-                if q == 5 {
-                    continue;
-                }
-                let k = model.count(at(o), screen);
-                if k > best.1 {
-                    best = (o, k);
-                }
-            }
-            let mut step = width / 20.0;
-            while step >= width / 80.0 {
-                let mut moved = false;
-                for o in [best.0 - step, best.0 + step] {
-                    if o < iv.lo || o > iv.hi {
-                        continue;
-                    }
-                    let k = model.count(at(o), screen);
-                    if k > best.1 {
-                        best = (o, k);
-                        moved = true;
-                    }
-                }
-                if !moved {
-                    step *= 0.5;
-                }
-            }
+        if width <= 0.0 {
+            proposals.push((at(iv.lo), iv));
+            continue;
         }
-        finalists.push((at(best.0), iv));
+        let xs: Vec<f64> = (0..=10).map(|q| iv.lo + width * q as f64 / 10.0).collect();
+        let ks: Vec<u64> = xs.iter().map(|&o| model.count(at(o), screen)).collect();
+        let best = (0..xs.len()).fold(0, |b, q| if ks[q] > ks[b] { q } else { b });
+        proposals.push((at(xs[best]), iv));
+        if let Some(v) = parabola_vertex(&xs, &ks) {
+            proposals.push((at(v.clamp(iv.lo, iv.hi)), iv));
+        }
     }
 
-    // 4. On all samples: the better finalist, polished.
+    // 4. On all samples: the proposals, the margin and time targets and
+    //    the baseline; the best in a window polished by steps of 1/40 and
+    //    1/80 of its interval (at most 4 evaluations).
     let mut eval = Evaluated {
         choices: Vec::new(),
         classes: Vec::new(),
+        in_window: Vec::new(),
     };
-    let mut stick: Option<(usize, Clipped)> = None;
-    for &(c, iv) in &finalists {
+    let evaluate = |eval: &mut Evaluated, c: Choice, iv: Option<Clipped>| -> usize {
         let k = eval.get(&model, c, &samples);
-        if stick.is_none_or(|(b, _)| eval.stuck(k) > eval.stuck(b)) {
-            stick = Some((k, iv));
-        }
-    }
-    if let Some((k0, iv)) = stick {
-        let mut k = k0;
-        let width = iv.hi - iv.lo;
-        let step = width / 80.0;
-        let mut budget = 4;
-        while budget > 0 && step > 0.0 {
-            let c = eval.choices[k];
-            let mut moved = false;
-            for o in [c.open - step, c.open + step] {
-                if budget == 0 || o < iv.lo || o > iv.hi {
-                    continue;
-                }
-                budget -= 1;
-                let j = eval.get(&model, Choice { open: o, ..c }, &samples);
-                if eval.stuck(j) > eval.stuck(k) {
-                    k = j;
-                    moved = true;
-                    break;
-                }
-            }
-            if !moved {
-                break;
+        if let Some(iv) = iv {
+            if !eval.in_window.iter().any(|(j, _)| *j == k) {
+                eval.in_window.push((k, iv));
             }
         }
-        stick = Some((k, iv));
+        k
+    };
+    for &(c, iv) in &proposals {
+        evaluate(&mut eval, c, Some(iv));
     }
 
     // The margin and time targets: over every point's clipped intervals.
@@ -736,20 +707,16 @@ fn plan_with(
                 Some(b) if key(b) >= key(x) => best,
                 _ => Some(x),
             })
-            .map(|x| x.0)
+            .copied()
     };
     let margin_choice = pick(&margin_of);
     let time_choice = pick(&|x: &(Choice, Clipped)| x.1.full.width_s);
-
     let mut chosen: Vec<(Objective, usize)> = Vec::new();
-    if let Some((k, _)) = stick {
-        chosen.push((Objective::StickProbability, k));
+    if let Some((c, iv)) = margin_choice {
+        chosen.push((Objective::Margin, evaluate(&mut eval, c, Some(iv))));
     }
-    if let Some(c) = margin_choice {
-        chosen.push((Objective::Margin, eval.get(&model, c, &samples)));
-    }
-    if let Some(c) = time_choice {
-        chosen.push((Objective::TimeInWindow, eval.get(&model, c, &samples)));
+    if let Some((c, iv)) = time_choice {
+        chosen.push((Objective::TimeInWindow, evaluate(&mut eval, c, Some(iv))));
     }
     let nominal = Choice {
         s: s_range.map(|_| match &f.landing {
@@ -759,7 +726,51 @@ fn plan_with(
         h: f.takeoff.angular_momentum_kg_m2_s,
         open: f.open_s.max(f.tuck_duration_s),
     };
-    let kb = eval.get(&model, nominal, &samples);
+    let nominal_iv = model
+        .clipped(&model.window(nominal.s, nominal.h))
+        .into_iter()
+        .find(|iv| iv.lo <= nominal.open && nominal.open <= iv.hi);
+    let kb = evaluate(&mut eval, nominal, nominal_iv);
+
+    let best_in_window = |eval: &Evaluated| {
+        eval.in_window
+            .iter()
+            .copied()
+            .fold(None::<(usize, Clipped)>, |best, (k, iv)| match best {
+                Some((b, _)) if eval.stuck(b) >= eval.stuck(k) => best,
+                _ => Some((k, iv)),
+            })
+    };
+    let mut stick = best_in_window(&eval);
+    if let Some((k0, iv)) = stick {
+        let mut k = k0;
+        let width = iv.hi - iv.lo;
+        let mut step = width / 40.0;
+        let mut budget = 4;
+        while budget > 0 && width > 0.0 && step >= width / 80.0 {
+            let c = eval.choices[k];
+            let mut moved = false;
+            for o in [c.open - step, c.open + step] {
+                if budget == 0 || o < iv.lo || o > iv.hi {
+                    continue;
+                }
+                budget -= 1;
+                let j = evaluate(&mut eval, Choice { open: o, ..c }, Some(iv));
+                if eval.stuck(j) > eval.stuck(k) {
+                    k = j;
+                    moved = true;
+                    break;
+                }
+            }
+            if !moved {
+                step *= 0.5;
+            }
+        }
+        stick = best_in_window(&eval);
+    }
+    if let Some((k, _)) = stick {
+        chosen.insert(0, (Objective::StickProbability, k));
+    }
 
     let mut targets: Vec<FlightTarget> = chosen
         .iter()
@@ -794,6 +805,49 @@ fn plan_with(
         baseline,
         flights: model.flown.load(AtomicOrdering::Relaxed),
     })
+}
+
+/// The `x` of the vertex of the least-squares parabola through `(xs,
+/// counts)` if it opens downward (`None` otherwise, or for fewer than 3
+/// points).
+fn parabola_vertex(xs: &[f64], counts: &[u64]) -> Option<f64> {
+    let (lo, hi) = (*xs.first()?, *xs.last()?);
+    if xs.len() < 3 || hi <= lo {
+        return None;
+    }
+    let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+    // Normal equations of y = a t² + b t + c, t = (x − mid) / half.
+    let mut m = [[0.0f64; 3]; 3];
+    let mut r = [0.0f64; 3];
+    for (&x, &k) in xs.iter().zip(counts) {
+        let t = (x - mid) / half;
+        let v = [t * t, t, 1.0];
+        for i in 0..3 {
+            for j in 0..3 {
+                m[i][j] += v[i] * v[j];
+            }
+            r[i] += v[i] * k as f64;
+        }
+    }
+    // Cramer's rule (a 3 × 3 system, well conditioned on [−1, 1]).
+    let det = |m: &[[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(&m);
+    if d.abs() < 1e-12 {
+        return None;
+    }
+    let with = |col: usize| {
+        let mut a = m;
+        for (row, &ri) in a.iter_mut().zip(&r) {
+            row[col] = ri;
+        }
+        det(&a) / d
+    };
+    let (a, b) = (with(0), with(1));
+    (a < 0.0).then(|| mid + half * (-b / (2.0 * a)))
 }
 
 /// The value of `objective` for a flight target, then its tie-breaker

@@ -7,7 +7,7 @@
 
 use landing::body::Shape;
 use landing::flight::{
-    Fall, Flight, FlightLanding, LandingSettings, NoLandingReason, RotationError, Takeoff, Verdict,
+    Fall, Flight, FlightLanding, LandingSettings, RotationError, Takeoff, Verdict,
 };
 use landing::plan::failure::{fall_direction, FailureSplit};
 use landing::plan::flight::{plan_flight, plan_flight_mirror_image, FlightPlan, FlightPlanError};
@@ -372,5 +372,128 @@ fn fall_direction_is_the_flight_librarys() {
         }
     }
     assert_eq!(seen, [true, true], "both directions met");
-    let _ = NoLandingReason::StillOpening;
+}
+
+/// `landing plan` on a flight problem file: table, JSON (`"kind":
+/// "flight"`, the failure split) and CSV (one row per target and the
+/// baseline, counts adding up); the same seed gives the same bytes; the
+/// robust objective and a CSV mixing flight and landing problems exit 2
+/// naming the flag.
+#[test]
+fn plan_command_on_a_flight_problem() {
+    use crate::common::{landing, stderr_with, stdout_ok};
+    let file = "problems/flight/beam-back-tuck.toml";
+    let table = String::from_utf8(stdout_ok(landing().args([
+        "plan",
+        file,
+        "--samples",
+        "2000",
+    ])))
+    .expect("utf-8");
+    for needle in [
+        "flight plan",
+        "opening interval s",
+        "failure split",
+        "backward somersault: falling forward = under-rotated",
+        "recommended: open at",
+    ] {
+        assert!(table.contains(needle), "{needle}: {table}");
+    }
+    let json = stdout_ok(landing().args(["plan", file, "--samples", "2000", "--format", "json"]));
+    let again = stdout_ok(landing().args(["plan", file, "--samples", "2000", "--format", "json"]));
+    assert_eq!(json, again, "same seed, same bytes");
+    let v: serde_json::Value = serde_json::from_slice(&json).expect("json");
+    assert_eq!(v["kind"], "flight");
+    let t = &v["targets"][0];
+    let f = &t["failure_split"];
+    let n = f["samples"].as_u64().expect("samples");
+    assert_eq!(n, 2000);
+    let sum: u64 = [
+        "stuck",
+        "falls_forward",
+        "falls_backward",
+        "no_landing",
+        "unclassified",
+    ]
+    .iter()
+    .map(|k| f[*k].as_u64().expect("count"))
+    .sum();
+    assert_eq!(sum, n);
+    let open = t["open_s"].as_f64().expect("open_s");
+    let iv = &t["opening_interval"];
+    assert!(iv["open_min_s"].as_f64().expect("min") <= open);
+    assert!(open <= iv["open_max_s"].as_f64().expect("max"));
+    assert!(t["touchdown"]["theta0_rad"].is_number());
+
+    let csv = String::from_utf8(stdout_ok(landing().args([
+        "plan",
+        file,
+        "--samples",
+        "2000",
+        "--format",
+        "csv",
+    ])))
+    .expect("utf-8");
+    let mut rows = csv.lines();
+    let header: Vec<&str> = rows.next().expect("header").split(',').collect();
+    assert_eq!(header[..3], ["problem", "rank", "optimises"]);
+    let col = |name: &str| header.iter().position(|h| *h == name).expect(name);
+    let rows: Vec<Vec<String>> = rows
+        .map(|r| r.split(',').map(str::to_string).collect())
+        .collect();
+    assert_eq!(rows.len(), 4, "three targets and the baseline: {csv}");
+    assert_eq!(rows[3][col("rank")], "base");
+    for r in &rows {
+        let c = |k: &str| r[col(k)].parse::<u64>().expect(k);
+        assert_eq!(
+            c("stuck")
+                + c("falls_forward")
+                + c("falls_backward")
+                + c("no_landing")
+                + c("unclassified"),
+            2000
+        );
+    }
+
+    let e = stderr_with(landing().args(["plan", file, "--objective", "robust"]), 2);
+    assert!(e.contains("--objective") && e.contains(file), "{e}");
+    let e = stderr_with(
+        landing().args(["plan", file, "paper-single", "--format", "csv"]),
+        2,
+    );
+    assert!(e.contains("--format"), "{e}");
+}
+
+/// The examples of `problems/flight/` read from their files plan with a
+/// target whose `open_s` lies in the window the file's comment gives (the
+/// `open_s` ranges are centred on the old nominal values), and the floor
+/// front tuck is a forward somersault (falling backward is its
+/// under-rotation).
+#[test]
+fn example_files_plan() {
+    for (name, lo, hi) in [
+        ("floor-double-back-tuck", 0.6133, 0.6263),
+        ("bar-double-layout", 0.6805, 0.7171),
+        ("beam-back-tuck", 0.3887, 0.4109),
+        ("floor-front-tuck", 0.3890, 0.4110),
+    ] {
+        let p = Problem::load(&format!("problems/flight/{name}.toml")).expect("example");
+        let pl = plan(&p, 2000, 1);
+        let t = &pl.targets[0];
+        // Window edges to the 4 decimals of the file's comment.
+        let iv = t.opening_interval.expect("in a window");
+        assert!((iv.open_min_s - lo).abs() < 1e-4, "{name}: {iv:?}");
+        assert!((iv.open_max_s - hi).abs() < 1e-4, "{name}: {iv:?}");
+        assert!(lo <= t.open_s && t.open_s <= hi);
+        assert_split_sums(&t.failure_split, 2000);
+        let forward = name == "floor-front-tuck";
+        assert_eq!(
+            t.failure_split.forward_fall_is,
+            if forward {
+                RotationError::OverRotated
+            } else {
+                RotationError::UnderRotated
+            }
+        );
+    }
 }
