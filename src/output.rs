@@ -840,10 +840,15 @@ pub fn flight_plan_table(plan: &crate::plan::flight::FlightPlan) -> String {
         plan.flights
     );
     let range = |r: [f64; 2], unit: &str| {
-        if r[0] == r[1] {
-            format!("{} {unit} (fixed)", num(r[0]))
+        let unit = if unit.is_empty() {
+            String::new()
         } else {
-            format!("[{}, {}] {unit}", num(r[0]), num(r[1]))
+            format!(" {unit}")
+        };
+        if r[0] == r[1] {
+            format!("{}{unit} (fixed)", num(r[0]))
+        } else {
+            format!("[{}, {}]{unit}", num(r[0]), num(r[1]))
         }
     };
     let _ = writeln!(

@@ -53,7 +53,7 @@
 //! 4. The proposals, the margin and time targets and the baseline are
 //!    evaluated on all samples; the best of them whose `open_s` lies in a
 //!    clipped interval is polished on all samples by compass steps of 1/40
-//!    then 1/80 of its interval (at most 4 more evaluations, moving only on
+//!    then 1/80 of its interval (at most 2 more evaluations, moving only on
 //!    a strictly larger count). The stick target is the best of every
 //!    choice evaluated on all samples, so no target (nor the baseline, when
 //!    it lies in the window) sticks more often; its count is every
@@ -669,7 +669,7 @@ fn plan_with(
 
     // 4. On all samples: the proposals, the margin and time targets and
     //    the baseline; the best in a window polished by steps of 1/40 and
-    //    1/80 of its interval (at most 4 evaluations).
+    //    1/80 of its interval (at most 2 evaluations).
     let mut eval = Evaluated {
         choices: Vec::new(),
         classes: Vec::new(),
@@ -746,7 +746,7 @@ fn plan_with(
         let mut k = k0;
         let width = iv.hi - iv.lo;
         let mut step = width / 40.0;
-        let mut budget = 4;
+        let mut budget = 2;
         while budget > 0 && width > 0.0 && step >= width / 80.0 {
             let c = eval.choices[k];
             let mut moved = false;
