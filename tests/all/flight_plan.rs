@@ -455,6 +455,19 @@ fn plan_command_on_a_flight_problem() {
         );
     }
 
+    let dir = tempfile::tempdir().expect("tempdir");
+    let svg = dir.path().join("posture.svg");
+    stdout_ok(
+        landing()
+            .args(["plan", file, "--samples", "1000", "--svg"])
+            .arg(&svg),
+    );
+    let text = std::fs::read_to_string(&svg).expect("svg written");
+    assert!(
+        text.starts_with("<svg") && text.contains("open at"),
+        "{text}"
+    );
+
     let e = stderr_with(landing().args(["plan", file, "--objective", "robust"]), 2);
     assert!(e.contains("--objective") && e.contains(file), "{e}");
     let e = stderr_with(
