@@ -510,3 +510,36 @@ fn example_files_plan() {
         );
     }
 }
+
+/// With the touchdown-line point `s` and `H` free too (the floor double
+/// back tuck with `landing_s = [0, 1]` and `H` in [66, 80] kg m²/s), the
+/// target lies inside every range and opens inside its window there; it
+/// sticks at least as often as the problem's own technique (evaluated on
+/// the same samples; here outside its window, 2 %) and gains on the fixed
+/// plan's 17.8 % (README) by choosing a lower `H`.
+#[test]
+fn landing_shape_and_angular_momentum_are_searched() {
+    let text = std::fs::read_to_string("problems/flight/floor-double-back-tuck.toml")
+        .expect("example")
+        .replace("landing_shape = \"layout\"", "landing_s = [0.0, 1.0]")
+        .replace(
+            "angular_momentum_kg_m2_s = 73.3",
+            "angular_momentum_kg_m2_s = [66.0, 80.0]",
+        );
+    let p = Problem::from_toml_str(&text, "free.toml").expect("valid");
+    let pl = plan(&p, 4000, 1);
+    assert_eq!(pl.s_range, Some([0.0, 1.0]));
+    assert_eq!(pl.angular_momentum_range_kg_m2_s, [66.0, 80.0]);
+    let t = &pl.targets[0];
+    let s = t.s.expect("a point of the line");
+    assert!((0.0..=1.0).contains(&s));
+    assert!((66.0..=80.0).contains(&t.angular_momentum_kg_m2_s));
+    let iv = t.opening_interval.expect("in a window");
+    assert!(iv.open_min_s <= t.open_s && t.open_s <= iv.open_max_s);
+    assert!((0.57..=0.67).contains(&t.open_s));
+    assert!(t.stick_probability >= pl.baseline.stick_probability);
+    assert!(t.stick_probability > 0.19, "{}", t.stick_probability);
+    // The landing shape reported is the line's shape at s.
+    let body = p.body.as_ref().expect("body");
+    assert_eq!(t.landing_shape, body.shape_at(s));
+}
