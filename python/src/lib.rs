@@ -430,6 +430,61 @@ impl PyProblem {
         from_json(py, &output::json(&doc))
     }
 
+    /// The nominal flight from take-off to touchdown and its landing: the
+    /// dict of `landing flight NAME --format json` (the library's
+    /// `landing::flight::summary::summarise`, so the same numbers).
+    ///
+    /// open_s: the opening time to fly (s after take-off); None (default)
+    /// for the problem's nominal `technique.open_s`. Not before the tuck is
+    /// complete.
+    ///
+    /// Keys: problem, source, open_s (s), takeoff, verdict ("stuck",
+    /// "falls_forward", "falls_backward" or "no_landing"), touchdown (the
+    /// landing model's input: time_s, theta0_rad, omega0_rad_s, icm_kg_m2,
+    /// r_m, vx0_m_s, vy0_m_s, rotation_rad, cm_m; None when not a landing),
+    /// no_landing (why not, or None), balanced, margin_j (J or None),
+    /// rotation_error, landing (impact and balance details or None),
+    /// theta0_window (the θ0 intervals at this touchdown, rad),
+    /// time_in_window_s (s or None), opening_window (every interval of
+    /// open_s that sticks: open_min_s, open_max_s, width_s, width_ms,
+    /// cut_below, cut_above), opening_window_ms (ms) and opening_search
+    /// (the open_s range searched, its step, tolerance and flight count).
+    /// README, "landing flight", for the details.
+    ///
+    /// Raises ProblemError (the CLI's message, naming `open_s` where the
+    /// CLI names `--open-s`) for a problem without `[takeoff]` and
+    /// `[technique]` or an `open_s` out of range. Runs with the GIL
+    /// released.
+    #[pyo3(signature = (open_s = None))]
+    fn flight<'py>(&self, py: Python<'py>, open_s: Option<f64>) -> PyResult<Bound<'py, PyAny>> {
+        use landing::flight::summary::{summarise, SummaryError};
+        use landing::flight::FlightError;
+        let problem = &self.inner;
+        let doc = py.detach(|| summarise(problem, open_s)).map_err(|e| {
+            // As the CLI: a given open_s out of range is named as the
+            // argument; every other error is the library's message.
+            match (e, open_s) {
+                (
+                    SummaryError::Invalid {
+                        file,
+                        error:
+                            FlightError::Invalid {
+                                key: "technique.open_s",
+                                value,
+                                allowed,
+                            },
+                    },
+                    Some(_),
+                ) => Error::Input(format!(
+                    "{file}: open_s = {}: expected {allowed}",
+                    num(value)
+                )),
+                (e, _) => Error::Input(e.to_string()),
+            }
+        })?;
+        from_json(py, &output::json(&doc))
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "landing.Problem({:?}, source={:?})",

@@ -276,6 +276,37 @@ def test_body_of_a_problem_without_one_raises_the_clis_message(cli):
     assert "no [body] section" in str(e.value)
 
 
+FLIGHTS = sorted(str(p) for p in (PROBLEMS / "flight").glob("*.toml"))
+
+
+@pytest.mark.parametrize("path", FLIGHTS)
+def test_flight_equals_cli_json(cli, path):
+    """Issue 10: Problem.flight() is the document of `landing flight
+    --format json` (both are landing::flight::summary::summarise), at the
+    nominal opening and at another opening time given as open_s."""
+    problem = landing.Problem.from_file(path)
+    got = problem.flight()
+    assert got == cli.json("flight", path, "--format", "json")
+    assert got["verdict"] in ("stuck", "falls_forward", "falls_backward", "no_landing")
+    later = got["open_s"] + 0.02
+    moved = problem.flight(open_s=later)
+    assert moved == cli.json("flight", path, "--open-s", repr(later), "--format", "json")
+    assert moved["open_s"] == later
+
+
+def test_flight_errors_are_the_clis_naming_the_argument(cli):
+    path = FLIGHTS[0]
+    want = cli.error("flight", path, "--open-s", "0")
+    assert "flag --open-s = 0" in want
+    with pytest.raises(landing.ProblemError) as e:
+        landing.Problem.from_file(path).flight(open_s=0.0)
+    assert str(e.value) == want.replace("flag --open-s", "open_s")
+    with pytest.raises(landing.ProblemError) as e:
+        landing.Problem.builtin("paper-double").flight()
+    assert str(e.value) == cli.error("flight", "paper-double")
+    assert "no flight" in str(e.value)
+
+
 def test_stick_curve_is_seeded_and_no_point_beats_the_plan():
     """The curve is the library's plan::stick_curve (compare-stick.svg): the
     same seed gives the same curve, and on the same samples no point of it

@@ -283,6 +283,19 @@ class Problem:
         json`` (model, mass, foot, standing CM height, every named shape
         with its Icm, r and ankle→CM angle, and the segment table). Raises
         ProblemError for a problem without a ``[body]`` section."""
+    def flight(self, open_s: Optional[float] = None) -> dict[str, Any]:
+        """The nominal flight from take-off to touchdown and its landing:
+        the dict of ``landing flight NAME --format json`` (keys "problem",
+        "source", "open_s", "takeoff", "verdict", "touchdown", "no_landing",
+        "balanced", "margin_j", "rotation_error", "landing",
+        "theta0_window", "time_in_window_s", "opening_window",
+        "opening_window_ms", "opening_search"; README, "landing flight").
+
+        open_s: opening time to fly (s after take-off; None: the problem's
+        nominal ``technique.open_s``), not before the tuck is complete.
+        Raises ProblemError for a problem without [takeoff]/[technique] or
+        an open_s out of range. Runs with the GIL released.
+        """
     @overload
     def evaluate(self, theta0: float, omega0: float, rule: Optional[_Rule] = None) -> _Evaluation: ...
     @overload
