@@ -196,7 +196,7 @@ pub fn windows_csv(windows: &[Window]) -> String {
                 num(iv.theta0_min_rad),
                 num(iv.theta0_max_rad),
                 num(iv.width_rad()),
-                num(iv.width_rad() / win.omega0_rad_s),
+                num(iv.width_rad() / win.omega0_rad_s.abs()),
             ]);
             let cut = cut_label(iv).to_string();
             rows.push(row.chain(tail.iter().cloned()).chain([cut]).collect());
@@ -263,7 +263,7 @@ pub fn windows_json(problem: &crate::Problem, rule: BalanceRule, windows: &[Wind
                         theta0_min_rad: iv.theta0_min_rad,
                         theta0_max_rad: iv.theta0_max_rad,
                         width_rad: iv.width_rad(),
-                        time_in_window_s: iv.width_rad() / w.omega0_rad_s,
+                        time_in_window_s: iv.width_rad() / w.omega0_rad_s.abs(),
                         cut_below: iv.cut_below,
                         cut_above: iv.cut_above,
                     })
@@ -322,7 +322,7 @@ pub fn windows_table(problem: &str, rule: BalanceRule, windows: &[Window]) -> St
                     iv.theta0_max_rad.to_degrees()
                 ),
                 format!("{:.5} ({:.2})", iv.width_rad(), iv.width_rad().to_degrees()),
-                1e3 * iv.width_rad() / w.omega0_rad_s,
+                1e3 * iv.width_rad() / w.omega0_rad_s.abs(),
                 static_w,
                 cut_label(iv)
             );

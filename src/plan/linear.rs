@@ -227,7 +227,7 @@ impl Perturbed<'_> {
                 let iv = lw.interval;
                 let (t, v) = match objective {
                     Objective::Margin => (iv.centre_rad(), 0.5 * iv.width_rad()),
-                    Objective::TimeInWindow => (iv.centre_rad(), iv.width_rad() / omega0),
+                    Objective::TimeInWindow => (iv.centre_rad(), iv.width_rad() / omega0.abs()),
                     Objective::RobustRadius => lw.most_robust(),
                     Objective::StickProbability => lw.best_stick(),
                 };

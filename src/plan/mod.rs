@@ -303,8 +303,8 @@ impl Perturbed<'_> {
                 window_min_rad: iv.theta0_min_rad,
                 window_max_rad: iv.theta0_max_rad,
                 margin_rad: margin,
-                timing_tolerance_s: margin / omega0,
-                time_in_window_s: iv.width_rad() / omega0,
+                timing_tolerance_s: margin / omega0.abs(),
+                time_in_window_s: iv.width_rad() / omega0.abs(),
                 robust_radius,
                 robust_radius_sampled,
                 stick_probability: 0.0,
@@ -629,7 +629,7 @@ fn pareto(model: &Perturbed) -> Vec<ParetoPoint> {
                 omega0_rad_s: td.omega0_rad_s,
                 theta0_rad: iv.centre_rad(),
                 margin_rad: 0.5 * iv.width_rad(),
-                time_in_window_s: iv.width_rad() / td.omega0_rad_s,
+                time_in_window_s: iv.width_rad() / td.omega0_rad_s.abs(),
             })
         })
         .collect();

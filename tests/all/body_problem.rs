@@ -405,7 +405,7 @@ fn pictures_are_svg_with_the_expected_elements() {
         .lines()
         .next()
         .expect("header")
-        .ends_with(",s,hip_flexion_rad,knee_flexion_rad,shoulder_flexion_rad"));
+        .contains(",s,hip_flexion_rad,knee_flexion_rad,shoulder_flexion_rad,"));
 }
 
 /// The committed `results/body/` is what `landing body paper-gymnast --svg`

@@ -1040,3 +1040,50 @@ fn the_readme_flight_block_is_valid_and_shows_the_defaults() {
     let example = Problem::load(&example_arg("floor-double-back-tuck")).expect("loads");
     assert_eq!(Some(f.takeoff), example.flight.map(|e| e.takeoff));
 }
+
+/// Mirror property through the landing planner (issue 9, "Negative H
+/// through … plan"): the forward twin of `paper-double` gets every target
+/// mirrored — θ0 and ω0 negated, Icm and the window's margin the same (to
+/// 1e-9: the targets come from the same edge solves, 1e-12 rad, and the
+/// same optimiser steps on mirrored numbers) — and the same robust radius
+/// (the conic design point is mirror-symmetric; 1e-6 relative, clarabel's
+/// tolerance). The Monte Carlo draws are not mirrored, so the stick
+/// probabilities agree within their sampling error: |Δp| ≤ 4 standard
+/// errors of a difference of two independent 20 000-sample estimates.
+#[test]
+fn forward_problem_plans_as_the_mirror_of_the_backward_one() {
+    let (back, fwd) = mirrored_paper_double();
+    let settings = landing::plan::PlanSettings {
+        samples: 20_000,
+        ..landing::plan::PlanSettings::new(BalanceRule::Capture)
+    };
+    let pb = landing::plan::plan(&back, &settings);
+    let pf = landing::plan::plan(&fwd, &settings);
+    assert_eq!(pb.targets.len(), pf.targets.len());
+    assert!(!pb.targets.is_empty());
+    for (b, f) in pb.targets.iter().zip(&pf.targets) {
+        assert_eq!(b.optimises, f.optimises);
+        approx::assert_abs_diff_eq!(f.theta0_rad, -b.theta0_rad, epsilon = 1e-9);
+        approx::assert_abs_diff_eq!(f.omega0_rad_s, -b.omega0_rad_s, epsilon = 1e-9);
+        approx::assert_abs_diff_eq!(f.icm_kg_m2, b.icm_kg_m2, epsilon = 1e-9);
+        approx::assert_abs_diff_eq!(f.margin_rad, b.margin_rad, epsilon = 1e-9);
+        approx::assert_abs_diff_eq!(f.time_in_window_s, b.time_in_window_s, epsilon = 1e-9);
+        assert!(f.time_in_window_s > 0.0 && f.timing_tolerance_s > 0.0);
+        match (b.robust_radius.sigma(), f.robust_radius.sigma()) {
+            (Some(x), Some(y)) => approx::assert_relative_eq!(x, y, max_relative = 1e-6),
+            other => panic!("radius: {other:?}"),
+        }
+        let p = 0.5 * (b.stick_probability + f.stick_probability);
+        let se = (2.0 * p * (1.0 - p) / 20_000.0).sqrt();
+        assert!(
+            (b.stick_probability - f.stick_probability).abs() <= 4.0 * se,
+            "{} vs {}",
+            b.stick_probability,
+            f.stick_probability
+        );
+        // Under-rotation is a forward fall going backward, a backward fall
+        // going forward: the split's meaning follows the somersault.
+        let (fb, ff) = (&b.failure_split, &f.failure_split);
+        assert_ne!(fb.forward_fall_is, ff.forward_fall_is);
+    }
+}
