@@ -604,7 +604,10 @@ impl PyProblem {
     }
 
     /// Recommended landing targets: the dict of `landing plan NAME --format
-    /// json` for the same arguments (identical, same seed).
+    /// json` for the same arguments (identical, same seed). For a problem
+    /// with `[takeoff]` it is the flight plan (`"kind": "flight"`: opening
+    /// time, landing shape, H, every sample flown; objective "robust" raises
+    /// ProblemError).
     ///
     /// samples: Monte Carlo samples in [1, 10000000]; seed: random seed (the
     /// same seed gives the same numbers); objective: "stick", "margin",
@@ -625,6 +628,13 @@ impl PyProblem {
         let args = PlannerArgs::new(samples, seed, objective, rule)?;
         let settings = args.settings(&self.inner);
         let problem = &self.inner;
+        if problem.flight.is_some() {
+            // A problem with [takeoff]: the flight plan, as the CLI.
+            let plan = py
+                .detach(|| landing::plan::flight::plan_flight(problem, &settings))
+                .map_err(|e| ProblemError::new_err(e.to_string()))?;
+            return from_json(py, &output::json(&plan));
+        }
         let plan = py.detach(|| planner::plan(problem, &settings));
         from_json(py, &output::json(&plan))
     }

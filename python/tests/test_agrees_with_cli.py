@@ -350,3 +350,22 @@ def test_problem_attributes(tmp_path):
     assert q.source == str(path) and q.to_dict()["gymnast"] == d["gymnast"]
     assert landing.Problem.load("paper-single").source == "paper-single"
     assert "paper-double" in repr(p)
+
+
+@pytest.mark.parametrize("name", ["floor-double-back-tuck", "floor-front-tuck"])
+def test_flight_plan_equals_cli_json(cli, name):
+    """Issue 9/10: plan() on a problem with [takeoff] is the flight plan of
+    `landing plan NAME --format json` (same seed, identical), and objective
+    "robust" raises the CLI's message."""
+    p = landing.Problem.builtin(name)
+    want = cli.json("plan", name, "--format", "json", "--samples", "5000", "--seed", "4")
+    got = p.plan(samples=5000, seed=4)
+    assert got == want
+    assert got["kind"] == "flight"
+    best = got["targets"][0]
+    window = best["opening_interval"]
+    assert window["open_min_s"] <= best["open_s"] <= window["open_max_s"]
+    err = cli.error("plan", name, "--objective", "robust", "--samples", "100")
+    with pytest.raises(landing.ProblemError) as e:
+        p.plan(samples=100, objective="robust")
+    assert str(e.value) in err

@@ -325,7 +325,11 @@ class Problem:
         """Recommended landing targets: the dict of ``landing plan NAME
         --format json`` (keys "problem", "objective", "rule", "seed",
         "samples", "uncertainty", "targets", "baseline", "pareto"; README,
-        "landing plan", for each target's keys and units).
+        "landing plan", for each target's keys and units). For a problem with
+        [takeoff] it is the flight plan ("kind": "flight"; each target's
+        "open_s" (s after take-off), "opening_window", "touchdown",
+        "stick_probability", "failure_split"); objective "robust" raises
+        ProblemError there.
 
         samples: Monte Carlo samples in [1, 10000000]. seed: the same seed
         gives the same numbers. Runs on all cores with the GIL released.
