@@ -74,13 +74,12 @@ pub fn run(a: Args) -> Result<(), Failure> {
             _ => Format::Table,
         },
     };
-    // CSV is written for flight plans only: the landing plan's CSV
-    // (`output::plan_csv`) waits for the command-line tests that refuse
-    // `plan --format csv` on the paper problems to change.
+    // CSV rows of a landing plan and of a flight plan have different
+    // columns: one kind per file.
     let flights = problems.iter().filter(|p| p.flight.is_some()).count();
-    if format == Format::Csv && flights < problems.len() {
+    if format == Format::Csv && flights > 0 && flights < problems.len() {
         return Err(usage(anyhow!(
-            "flag --format = csv: expected table or json for plan (csv only when every problem has [takeoff], a flight plan)"
+            "flag --format = csv: expected problems of one kind for a plan CSV (all with [takeoff], flight plans, or all without), or table or json"
         )));
     }
     // Flight problems are checked (objective, flight set-up) before any

@@ -519,7 +519,17 @@ fn plan_bad_flags_exit_2() {
         (vec!["plan", "--samples", "-5"], "--samples"),
         (vec!["plan", "--objective", "luck"], "--objective"),
         (vec!["plan", "--seed", "x"], "--seed"),
-        (vec!["plan", "--format", "csv"], "--format"),
+        (vec!["plan", "--format", "xml"], "--format"),
+        (
+            vec![
+                "plan",
+                "paper-double",
+                "floor-double-back-tuck",
+                "--format",
+                "csv",
+            ],
+            "--format",
+        ),
         (vec!["plan", "paper-triple"], "paper-triple"),
     ] {
         let stderr = stderr_with(landing().args(&args), 2);

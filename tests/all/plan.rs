@@ -334,3 +334,35 @@ fn failure_split_outside_the_domain_goes_by_the_lean() {
     let b = failure_split_at(&p, &s, &samples, 1.5, 13.05, h);
     assert_eq!(b.falls_backward, 2000, "{b:?}");
 }
+
+/// `plan --format csv` on landing plans: one row per target and the
+/// baseline (`rank` = `base`), the numbers of the JSON (same seed and
+/// samples: the planner is deterministic), with the failure split.
+#[test]
+fn plan_csv_rows_are_the_json_targets() {
+    let args = ["plan", "paper-single", "--samples", "3000", "--seed", "5"];
+    let json: serde_json::Value = serde_json::from_slice(&crate::common::stdout_ok(
+        crate::common::landing()
+            .args(args)
+            .args(["--format", "json"]),
+    ))
+    .expect("JSON");
+    let csv = crate::common::stdout_ok(
+        crate::common::landing()
+            .args(args)
+            .args(["--format", "csv"]),
+    );
+    let mut reader = csv::Reader::from_reader(csv.as_slice());
+    let headers = reader.headers().expect("header").clone();
+    let col = |name: &str| headers.iter().position(|h| h == name).expect(name);
+    let records: Vec<csv::StringRecord> = reader.records().map(|r| r.expect("row")).collect();
+    let targets = json["targets"].as_array().expect("targets");
+    assert_eq!(records.len(), targets.len() + 1, "targets and the baseline");
+    assert_eq!(&records[targets.len()][col("rank")], "base");
+    for (r, t) in records.iter().zip(targets) {
+        let p: f64 = r[col("stick_probability")].parse().expect("number");
+        assert_eq!(p, t["stick_probability"].as_f64().expect("p"));
+        let theta: f64 = r[col("theta0_rad")].parse().expect("number");
+        assert_eq!(theta, t["theta0_rad"].as_f64().expect("θ0"));
+    }
+}
