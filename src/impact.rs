@@ -137,6 +137,18 @@ pub fn residual(input: &ImpactInput, omega_i_rad_s: f64) -> f64 {
 /// `θi ≈ θ0 + ω0 Δt/2`), which makes it linear in `ωi`:
 /// `ωi ≈ (Icm ω0 − m r vx0 cos θavg + m r (g Δt − vy0) sin θavg) / (Icm + m r² cos(θi − θavg))`.
 fn estimate(input: &ImpactInput) -> f64 {
+    estimate_with(input, quarter_turn_cos(input))
+}
+
+/// `cos(ω0 Δt / 4)`, the one factor of [`estimate`] that does not depend on
+/// `θ0`: a touchdown computes it once for all its leans
+/// ([`post_impact_state_with`]), the same expression, so the same bits.
+pub fn quarter_turn_cos(input: &ImpactInput) -> f64 {
+    (input.omega0_rad_s * input.impact_duration_s / 4.0).cos()
+}
+
+/// [`estimate`] with `cos(ω0 Δt / 4)` given ([`quarter_turn_cos`]).
+fn estimate_with(input: &ImpactInput, quarter_turn_cos: f64) -> f64 {
     let ImpactInput {
         mass_kg: m,
         icm_kg_m2: icm,
@@ -150,7 +162,7 @@ fn estimate(input: &ImpactInput) -> f64 {
     } = *input;
     let (sa, ca) = (th0 + w0 * dt / 4.0).sin_cos();
     (icm * w0 - m * r * vx0 * ca + m * r * (g * dt - vy0) * sa)
-        / (icm + m * r * r * (w0 * dt / 4.0).cos())
+        / (icm + m * r * r * quarter_turn_cos)
 }
 
 /// Widest step away from the estimate when growing the bracket (rad/s). The
@@ -172,20 +184,32 @@ pub fn solve(input: &ImpactInput) -> Option<Impact> {
 /// neighbouring `θ0`); the bracket is still grown around it, so a poor guess
 /// costs iterations, not correctness.
 pub fn solve_from(input: &ImpactInput, guess: f64) -> Option<Impact> {
-    let omega_i = root_from(input, Some(guess))?;
+    let omega_i = root_from(input, Some(guess), quarter_turn_cos(input))?;
     Some(finish(trial(input, omega_i), omega_i))
 }
 
-/// From `guess` if given and it leads to a root, else from the estimate.
-fn root_from(input: &ImpactInput, guess: Option<f64>) -> Option<f64> {
+/// From `guess` if given and it leads to a root, else from the estimate
+/// (whose `cos(ω0 Δt / 4)` is `quarter_turn_cos`).
+fn root_from(input: &ImpactInput, guess: Option<f64>, quarter_turn_cos: f64) -> Option<f64> {
     guess
         .and_then(|g| root(input, g))
-        .or_else(|| root(input, estimate(input)))
+        .or_else(|| root(input, estimate_with(input, quarter_turn_cos)))
 }
 
 /// Only `(ωi, θi)`, skipping the impulses: the window search's hot path.
 pub fn post_impact_state(input: &ImpactInput, guess: Option<f64>) -> Option<(f64, f64)> {
-    let w = root_from(input, guess)?;
+    post_impact_state_with(input, guess, quarter_turn_cos(input))
+}
+
+/// [`post_impact_state`] with `cos(ω0 Δt / 4)` computed once per touchdown
+/// ([`quarter_turn_cos`] of the same input, whatever its `θ0`): bit for bit
+/// the same result, one cosine fewer per cold solve.
+pub fn post_impact_state_with(
+    input: &ImpactInput,
+    guess: Option<f64>,
+    quarter_turn_cos: f64,
+) -> Option<(f64, f64)> {
+    let w = root_from(input, guess, quarter_turn_cos)?;
     let theta_i = input.theta0_rad + (input.omega0_rad_s + w) * input.impact_duration_s / 2.0;
     Some((w, theta_i))
 }

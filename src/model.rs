@@ -37,6 +37,9 @@ pub struct Touchdown {
     pub rule: BalanceRule,
     impact: ImpactInput,
     body: BalanceBody,
+    /// `cos(ω0 Δt / 4)` of the impact estimate, which does not depend on
+    /// `θ0` ([`impact::quarter_turn_cos`]).
+    quarter_turn_cos: f64,
     /// Every number of `impact` and `body` is finite.
     finite: bool,
 }
@@ -168,23 +171,25 @@ impl Touchdown {
         ]
         .iter()
         .all(|x| x.is_finite());
+        let impact = ImpactInput {
+            mass_kg: g.mass_kg,
+            icm_kg_m2,
+            r_m,
+            gravity_m_s2: gravity,
+            impact_duration_s: problem.model.impact_duration_s,
+            vx0_m_s,
+            vy0_m_s,
+            theta0_rad: 0.0,
+            omega0_rad_s,
+        };
         Touchdown {
             omega0_rad_s,
             icm_kg_m2,
             r_m,
             rule,
-            impact: ImpactInput {
-                mass_kg: g.mass_kg,
-                icm_kg_m2,
-                r_m,
-                gravity_m_s2: gravity,
-                impact_duration_s: problem.model.impact_duration_s,
-                vx0_m_s,
-                vy0_m_s,
-                theta0_rad: 0.0,
-                omega0_rad_s,
-            },
+            impact,
             body,
+            quarter_turn_cos: impact::quarter_turn_cos(&impact),
             finite,
         }
     }
@@ -217,7 +222,8 @@ impl Touchdown {
         if !self.finite || !upright {
             return FALL;
         }
-        match impact::post_impact_state(&self.impact_input(theta0_rad), guess) {
+        let input = self.impact_input(theta0_rad);
+        match impact::post_impact_state_with(&input, guess, self.quarter_turn_cos) {
             Some((omega_i, theta_i)) if theta_i.abs() < FRAC_PI_2 => {
                 let m = self.body.margin(self.rule, theta_i, omega_i);
                 MarginSample {
