@@ -33,6 +33,12 @@ fn bench(c: &mut Criterion) {
     c.bench_function("margin/paper-double/cold", |b| {
         b.iter(|| td.margin(black_box(-0.2), None))
     });
+    // Only the verdict, as the plan's Monte Carlo asks for it: the same
+    // answer as `margin(θ0, None) > 0`, the cold solve cut short once the
+    // margin's sign is certain.
+    c.bench_function("margin/paper-double/cold-verdict", |b| {
+        b.iter(|| td.balances(black_box(-0.2)))
+    });
 }
 
 criterion_group!(benches, bench);

@@ -210,8 +210,7 @@ pub fn post_impact_state_with(
     quarter_turn_cos: f64,
 ) -> Option<(f64, f64)> {
     let w = root_from(input, guess, quarter_turn_cos)?;
-    let theta_i = input.theta0_rad + (input.omega0_rad_s + w) * input.impact_duration_s / 2.0;
-    Some((w, theta_i))
+    Some((w, theta_i(input, w)))
 }
 
 /// Newton step size (rad/s) below which `ωi` is taken as converged: after a
@@ -228,6 +227,25 @@ const NEWTON_LAST_STEP: f64 = 1e-6;
 
 /// The physical root `ωi`.
 fn root(input: &ImpactInput, guess: f64) -> Option<f64> {
+    match newton(input, guess, |_: &Trial, _, _, _, _| {
+        None::<std::convert::Infallible>
+    }) {
+        Ok(never) => match never {},
+        Err(root) => root,
+    }
+}
+
+/// Plain Newton from `guess`, then [`bracketed`] if it wanders: the solve of
+/// [`root`]. After each step that leaves a further one to take, `early`
+/// is offered the trial just evaluated, where it was evaluated, the step
+/// taken from there, the new iterate and the number of trials so far; an answer `Some` ends the solve
+/// there (`Ok`). Otherwise (`Err`) the result is [`root`]'s, bit for bit:
+/// `early` only reads.
+fn newton<R>(
+    input: &ImpactInput,
+    guess: f64,
+    mut early: impl FnMut(&Trial, f64, f64, f64, u32) -> Option<R>,
+) -> Result<R, Option<f64>> {
     let mut w = guess;
     let mut iterations = 0u32;
     // Plain Newton first: the residual is smooth with slope ≈ Icm + m r² > 0
@@ -236,21 +254,128 @@ fn root(input: &ImpactInput, guess: f64) -> Option<f64> {
         let t = trial(input, w);
         iterations += 1;
         if t.residual == 0.0 {
-            return Some(w);
+            return Err(Some(w));
         }
         if t.slope <= 0.0 {
             break;
         }
         let step = t.residual / t.slope;
+        let from = w;
         w -= step;
         if step.abs() <= NEWTON_LAST_STEP {
-            return Some(w);
+            return Err(Some(w));
         }
         if (w - guess).abs() > MAX_BRACKET_HALF_WIDTH {
             break;
         }
+        if let Some(r) = early(&t, from, step, w, iterations) {
+            return Ok(r);
+        }
     }
-    bracketed(input, guess)
+    Err(bracketed(input, guess))
+}
+
+/// Largest Kantorovich number `h = |f''|max · |step| / f'` at which a cold
+/// solve is cut short ([`cold_root_or`]): at `h ≤ 0.1` the Newton steps
+/// after this one shrink at least by 0.056, 0.0031, 1e-5 (Kantorovich's
+/// majorant sequence), so from a step of at most 0.5 rad/s the fourth
+/// further step is below [`NEWTON_LAST_STEP`].
+const CUT_SHORT_H: f64 = 0.1;
+
+/// The largest step (rad/s) after which a cold solve is cut short.
+const CUT_SHORT_STEP: f64 = 0.5;
+
+/// How far the root [`root`] returns can lie from the Newton iterate
+/// `next = from − step` (rad/s), `from` being where `t` was evaluated,
+/// after `iterations` trials of a solve started at `guess`; `None` when the
+/// bound below does not hold or the solve might not end in plain Newton.
+///
+/// Kantorovich's theorem in one dimension: with `η = |step|` and `|f''| ≤ F2`
+/// on `[from − 2η, from + 2η]`, `h = F2 η / f'(from) ≤ ½` gives a unique root
+/// `ω*` there, to which the Newton iterates from `from` converge without
+/// leaving it; the next iterate's error is then
+/// `|next − ω*| ≤ F2 |from − ω*|² / (2 min f') ≤ 2 F2 η² / min f'`, with
+/// `min f' ≥ f'(from) − 2 F2 η` on the interval. With `h ≤ 0.1`, `η ≤ 0.5`
+/// and at most 5 trials so far, the solve ends by a step below
+/// [`NEWTON_LAST_STEP`] within its 8 trials and inside its ±20 rad/s, at
+/// `ω*` to about `1e-14` rad/s (docs of [`NEWTON_LAST_STEP`]). `F2` is a
+/// bound of `|f''|` from the closed form of [`trial`]'s residual
+/// (`|vx''|, |vy''| ≤ r (Δt + |ω| Δt²/4)`, `|vx'|, |vy'| ≤ r (1 + |ω| Δt/2)`,
+/// `θi' = Δt/2`, `θavg' = Δt/4`). Rounding is covered by inflating `η` and
+/// `f'` by 1e-13 of the magnitudes that enter them (about 900 units in the
+/// last place) and adding 1e-9 rad/s (1e-9 · |ω| beyond 1 rad/s), which
+/// also covers the returned root's own error.
+fn newton_error_bound(
+    input: &ImpactInput,
+    t: &Trial,
+    from: f64,
+    step: f64,
+    iterations: u32,
+    guess: f64,
+) -> Option<f64> {
+    let ImpactInput {
+        mass_kg: m,
+        icm_kg_m2: icm,
+        r_m: r,
+        gravity_m_s2: g,
+        impact_duration_s: dt,
+        vx0_m_s: vx0,
+        vy0_m_s: vy0,
+        omega0_rad_s: w0,
+        ..
+    } = *input;
+    if iterations > 5 {
+        return None;
+    }
+    let magnitude = icm * (from.abs() + w0.abs()) + r * (t.jx.abs() + t.jy.abs());
+    let slope_err =
+        1e-13 * (icm + m * r * r * (2.0 + from.abs() * dt) + r * (t.jx.abs() + t.jy.abs()) * dt);
+    let slope = t.slope - slope_err;
+    if slope <= 0.0 {
+        return None;
+    }
+    let eta = step.abs() + 1e-13 * magnitude / slope + 1e-13 * step.abs();
+    if eta > CUT_SHORT_STEP || (from - guess).abs() + 2.0 * eta >= MAX_BRACKET_HALF_WIDTH {
+        return None;
+    }
+    let omega = from.abs() + 2.0 * eta;
+    let q = dt / 4.0;
+    let f2 = r
+        * (2.0 * m * r * (dt + omega * dt * dt / 4.0)
+            + 4.0 * m * r * (1.0 + omega * dt / 2.0) * q
+            + m * (2.0 * r * omega + vx0.abs() + vy0.abs() + g * dt) * q * q);
+    let min_slope = slope - 2.0 * f2 * eta;
+    let h = f2 * eta / slope;
+    // NaN fails both.
+    let sound = h <= CUT_SHORT_H && min_slope > 0.0;
+    if !sound {
+        return None;
+    }
+    let bound = 2.0 * f2 * eta * eta / min_slope + 1e-9 * (1.0 + from.abs() + eta);
+    bound.is_finite().then_some(bound)
+}
+
+/// A cold solve (from the rigid-body estimate, whose `cos(ω0 Δt / 4)` is
+/// `quarter_turn_cos`) that may stop before converging: after each Newton
+/// step, `decide(next, bound)` is asked for an answer, given that the root
+/// the full solve would return lies within `bound` (rad/s) of the iterate
+/// `next` ([`newton_error_bound`]); `Ok` with its answer, or `Err` with the
+/// root of [`post_impact_state_with`] without a guess, bit for bit.
+pub fn cold_root_or<R>(
+    input: &ImpactInput,
+    quarter_turn_cos: f64,
+    mut decide: impl FnMut(f64, f64) -> Option<R>,
+) -> Result<R, Option<f64>> {
+    let guess = estimate_with(input, quarter_turn_cos);
+    newton(input, guess, |t, from, step, next, iterations| {
+        let bound = newton_error_bound(input, t, from, step, iterations, guess)?;
+        decide(next, bound)
+    })
+}
+
+/// `θi = θ0 + (ω0 + ωi) Δt / 2` (paper, after eq. 3), as the solves return it.
+pub fn theta_i(input: &ImpactInput, omega_i_rad_s: f64) -> f64 {
+    input.theta0_rad + (input.omega0_rad_s + omega_i_rad_s) * input.impact_duration_s / 2.0
 }
 
 /// Safeguarded Newton inside a bracket grown from `guess`: the fallback when

@@ -223,20 +223,81 @@ impl Touchdown {
             return FALL;
         }
         let input = self.impact_input(theta0_rad);
-        match impact::post_impact_state_with(&input, guess, self.quarter_turn_cos) {
-            Some((omega_i, theta_i)) if theta_i.abs() < FRAC_PI_2 => {
-                let m = self.body.margin(self.rule, theta_i, omega_i);
-                MarginSample {
-                    margin_j: if m.is_finite() { m } else { f64::NEG_INFINITY },
-                    omega_i_rad_s: omega_i,
-                }
+        self.sample(
+            &input,
+            impact::post_impact_state_with(&input, guess, self.quarter_turn_cos).map(|s| s.0),
+        )
+    }
+
+    /// The margin sample of the impact root `omega_i` (`None`: no root).
+    fn sample(&self, input: &ImpactInput, omega_i: Option<f64>) -> MarginSample {
+        let Some(omega_i) = omega_i else {
+            return FALL;
+        };
+        let theta_i = impact::theta_i(input, omega_i);
+        if theta_i.abs() < FRAC_PI_2 {
+            let m = self.body.margin(self.rule, theta_i, omega_i);
+            MarginSample {
+                margin_j: if m.is_finite() { m } else { f64::NEG_INFINITY },
+                omega_i_rad_s: omega_i,
             }
+        } else {
             // The root is still the best warm start for a neighbouring θ0.
-            Some((omega_i, _)) => MarginSample {
+            MarginSample {
                 omega_i_rad_s: omega_i,
                 ..FALL
-            },
-            None => FALL,
+            }
+        }
+    }
+
+    /// Whether the landing at `θ0` balances: exactly
+    /// `self.margin(θ0, None).margin_j > 0.0`, in fewer impact trials.
+    ///
+    /// The verdict of a Monte Carlo sample needs only the margin's sign. The
+    /// cold solve is offered an answer after each Newton step
+    /// ([`impact::cold_root_or`]), with a bound `d` on the distance from the
+    /// current iterate `ω` to the root the full solve would return. The
+    /// margin at `ω` decides when it is farther from 0 than the margin can
+    /// move over `[ω − d, ω + d]`: along that segment
+    /// `θi = θ0 + (ω0 + ω) Δt / 2`, and every slack of [`BalanceBody::margin`]
+    /// changes at most by `Ia |ω| + m g (r + dt + dh) Δt / 2` per rad/s
+    /// (`∂K/∂ω = Ia ω`, `|∂V_toe/∂θ| ≤ m g (r + dt)`, `|∂V_heel/∂θ| ≤
+    /// m g (r + dh)`; the slacks are continued across the static edges, so
+    /// their minimum is Lipschitz with that constant). Added to that is
+    /// 1e-12 of the energies involved for rounding in either evaluation
+    /// (some 10⁴ units in the last place). The segment must not contain
+    /// `ω = 0` (where the `paper` rule switches foot) and must keep
+    /// `|θi| < π/2`; otherwise, or when the margin is within the bound of 0,
+    /// the solve goes on, to the full solve's root at the latest, and the
+    /// verdict is then [`Touchdown::margin`]'s own.
+    pub fn balances(&self, theta0_rad: f64) -> bool {
+        let upright = theta0_rad.abs() < FRAC_PI_2;
+        if !self.finite || !upright {
+            return false;
+        }
+        let input = self.impact_input(theta0_rad);
+        let half_dt = input.impact_duration_s / 2.0;
+        let b = &self.body;
+        let decide = |omega_i: f64, d: f64| -> Option<bool> {
+            if omega_i.abs() <= d {
+                return None;
+            }
+            let theta_i = impact::theta_i(&input, omega_i);
+            if theta_i.abs() + d * half_dt + 1e-12 >= FRAC_PI_2 {
+                return None;
+            }
+            let m = b.margin(self.rule, theta_i, omega_i);
+            if !m.is_finite() {
+                return None;
+            }
+            let feet = b.r_m + b.toe_m + b.heel_m;
+            let lipschitz = b.ia_kg_m2 * (omega_i.abs() + d) + b.weight_n * feet * half_dt;
+            let energies = b.kinetic(omega_i.abs() + d) + b.weight_n * feet * (theta_i.abs() + 4.0);
+            (m.abs() > lipschitz * d + 1e-12 * energies).then_some(m > 0.0)
+        };
+        match impact::cold_root_or(&input, self.quarter_turn_cos, decide) {
+            Ok(verdict) => verdict,
+            Err(root) => self.sample(&input, root).margin_j > 0.0,
         }
     }
 
@@ -295,5 +356,66 @@ impl Touchdown {
     pub fn evaluate(&self, theta0_rad: f64) -> Option<Evaluation> {
         let e = self.assess(theta0_rad);
         (e.outside_domain != Some(OutsideDomain::NoImpactRoot)).then_some(e)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::window::{window, WindowSettings};
+
+    /// `balances` is the sign of `margin` (no guess) on every state tried:
+    /// the paper dismounts, both rules, the whole `ω0` range and perturbed
+    /// take-off velocities, `θ0` on a fine grid, across the domain bound and
+    /// at distances from 1e-15 to 1e-2 rad of every window edge (where the
+    /// margin is within any error bound of 0 and the early verdict must
+    /// defer to the full solve).
+    #[test]
+    fn balances_is_the_sign_of_the_margin() {
+        let mut states = 0u32;
+        let mut near_edges = 0u32;
+        for name in ["paper-single", "paper-double"] {
+            let problem = Problem::builtin(name).expect("built in");
+            let (lo, hi) = problem.omega0_range();
+            for rule in [BalanceRule::Capture, BalanceRule::Paper] {
+                for k in 0..=12 {
+                    let w0 = lo + (hi - lo) * f64::from(k) / 12.0;
+                    let icm = problem.dismount.angular_momentum_kg_m2_s / w0;
+                    for (dvx, dvy) in [(0.0, 0.0), (0.3, -0.4), (-0.5, 0.6)] {
+                        let d = &problem.dismount;
+                        let td = Touchdown::with_dismount(
+                            &problem,
+                            rule,
+                            icm,
+                            w0,
+                            d.vx0_m_s + dvx,
+                            d.vy0_m_s + dvy,
+                        );
+                        let mut thetas: Vec<f64> =
+                            (-160..=160).map(|j| f64::from(j) * 0.01).collect();
+                        for iv in window(&td, &WindowSettings::default()).intervals {
+                            for edge in [iv.theta0_min_rad, iv.theta0_max_rad] {
+                                for e in -15..=-2 {
+                                    let dist = 10f64.powi(e);
+                                    thetas.extend([edge - dist, edge + dist]);
+                                    near_edges += 2;
+                                }
+                                thetas.push(edge);
+                            }
+                        }
+                        for t in thetas {
+                            let reference = td.margin(t, None).margin_j > 0.0;
+                            assert_eq!(td.balances(t), reference, "{name} {rule:?} ω0 {w0} θ0 {t}");
+                            states += 1;
+                        }
+                    }
+                }
+            }
+        }
+        // The loops ran: 2 problems × 2 rules × 13 ω0 × 3 velocities.
+        assert!(
+            states > 50_000 && near_edges > 1_000,
+            "{states} {near_edges}"
+        );
     }
 }

@@ -216,18 +216,25 @@ impl Perturbed<'_> {
                 let (prev, k) = (*b)?;
                 (prev <= u3).then(|| {
                     let v = &dirs[j];
-                    let falls = |k: f64| !self.sticks(c, &v.map(|x| k * x));
+                    let falls = |k: f64| !self.sticks_fast(c, &v.map(|x| k * x));
                     (roots::bisect(|k| !falls(k), prev, k, 1e-7 * k), j)
                 })
             })
             .collect()
     }
 
+    /// [`Perturbed::sticks`], the same verdict in fewer impact trials
+    /// ([`crate::model::Touchdown::balances`]).
+    fn sticks_fast(&self, c: Choice, u: &[f64; 5]) -> bool {
+        self.apply(c, u)
+            .is_some_and(|(td, theta0)| td.balances(theta0))
+    }
+
     /// The grid bracket `(prev, k]` of the first `k ≤ k_max` at which `c`
     /// perturbed by `k v` falls: `k` the first of [`GRID`] equally spaced
     /// points up to `k_max` that falls, `prev` the one before (or 0).
     fn fall_bracket(&self, c: Choice, v: &[f64; 5], k_max: f64) -> Option<(f64, f64)> {
-        let falls = |k: f64| !self.sticks(c, &v.map(|x| k * x));
+        let falls = |k: f64| !self.sticks_fast(c, &v.map(|x| k * x));
         let mut prev = 0.0;
         for s in 1..=GRID {
             let k = k_max * s as f64 / GRID as f64;

@@ -282,7 +282,7 @@ impl<'p> Perturbed<'p> {
             .with_min_len(CHUNK)
             .map(|u| match self.configure(icm, h, u) {
                 Some((td, shift)) => leans.iter().enumerate().fold(0u64, |m, (j, &t)| {
-                    m | (u64::from(self.margin(&td, t + shift) > 0.0) << j)
+                    m | (u64::from(td.balances(t + shift)) << j)
                 }),
                 None => 0,
             })
@@ -325,7 +325,7 @@ impl<'p> Perturbed<'p> {
             .par_iter()
             .with_min_len(CHUNK)
             .map(|s| match s {
-                Some((td, shift)) => self.margin(td, theta0 + shift) > 0.0,
+                Some((td, shift)) => td.balances(theta0 + shift),
                 None => false,
             })
             .collect()
