@@ -295,7 +295,8 @@ const CUT_SHORT_STEP: f64 = 0.5;
 /// `ω*` there, to which the Newton iterates from `from` converge without
 /// leaving it; the next iterate's error is then
 /// `|next − ω*| ≤ F2 |from − ω*|² / (2 min f') ≤ 2 F2 η² / min f'`, with
-/// `min f' ≥ f'(from) − 2 F2 η` on the interval. With `h ≤ 0.1`, `η ≤ 0.5`
+/// `min f' ≥ f'(from) − 2 F2 η = f'(from) (1 − 2h) ≥ 0.8 f'(from)` on the
+/// interval. With `h ≤ 0.1`, `η ≤ 0.5`
 /// and at most 5 trials so far, the solve ends by a step below
 /// [`NEWTON_LAST_STEP`] within its 8 trials and inside its ±20 rad/s, at
 /// `ω*` to about `1e-14` rad/s (docs of [`NEWTON_LAST_STEP`]). `F2` is a
@@ -330,11 +331,12 @@ fn newton_error_bound(
     let magnitude = icm * (from.abs() + w0.abs()) + r * (t.jx.abs() + t.jy.abs());
     let slope_err =
         1e-13 * (icm + m * r * r * (2.0 + from.abs() * dt) + r * (t.jx.abs() + t.jy.abs()) * dt);
-    let slope = t.slope - slope_err;
-    if slope <= 0.0 {
+    // One division: this runs after every Newton step of the Monte Carlo.
+    let inv_slope = 1.0 / (t.slope - slope_err);
+    if inv_slope.is_nan() || inv_slope <= 0.0 {
         return None;
     }
-    let eta = step.abs() + 1e-13 * magnitude / slope + 1e-13 * step.abs();
+    let eta = step.abs() * (1.0 + 1e-13) + 1e-13 * magnitude * inv_slope;
     if eta > CUT_SHORT_STEP || (from - guess).abs() + 2.0 * eta >= MAX_BRACKET_HALF_WIDTH {
         return None;
     }
@@ -344,14 +346,12 @@ fn newton_error_bound(
         * (2.0 * m * r * (dt + omega * dt * dt / 4.0)
             + 4.0 * m * r * (1.0 + omega * dt / 2.0) * q
             + m * (2.0 * r * omega + vx0.abs() + vy0.abs() + g * dt) * q * q);
-    let min_slope = slope - 2.0 * f2 * eta;
-    let h = f2 * eta / slope;
-    // NaN fails both.
-    let sound = h <= CUT_SHORT_H && min_slope > 0.0;
-    if !sound {
+    let h = f2 * eta * inv_slope;
+    if h.is_nan() || h > CUT_SHORT_H {
         return None;
     }
-    let bound = 2.0 * f2 * eta * eta / min_slope + 1e-9 * (1.0 + from.abs() + eta);
+    // min f' ≥ f'(from) − 2 F2 η = f'(from) (1 − 2h) ≥ 0.8 f'(from).
+    let bound = 2.5 * f2 * eta * eta * inv_slope + 1e-9 * (1.0 + from.abs() + eta);
     bound.is_finite().then_some(bound)
 }
 
