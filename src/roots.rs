@@ -1,13 +1,17 @@
 //! Bracketed 1-D root finding (Brent's `zero`, with a bisection fallback on
-//! a verdict) and maximisation (argmin's `BrentOpt`), for the landing
+//! a verdict) and maximisation (argmin's `BrentOpt`, written out), for the landing
 //! windows of `crate::window` and the balance phase's rest angles.
 
+#[cfg(test)]
 use argmin::core::{CostFunction, Error, Executor, State};
+#[cfg(test)]
 use argmin::solver::brent::BrentOpt;
 
 /// Adapts a closure to argmin's `CostFunction`.
+#[cfg(test)]
 struct Scalar<F: Fn(f64) -> f64>(F);
 
+#[cfg(test)]
 impl<F: Fn(f64) -> f64> CostFunction for Scalar<F> {
     type Param = f64;
     type Output = f64;
@@ -139,7 +143,105 @@ pub fn bisect(inside: impl Fn(f64) -> bool, lo: f64, hi: f64, tol: f64) -> f64 {
 
 /// The maximiser of `f` on `[lo, hi]` (Brent's parabolic/golden-section
 /// search; a local maximum where `f` is not unimodal there) and its value.
+///
+/// The iteration of argmin's `BrentOpt` (`set_tolerance(tol, 1e-14)`, at most
+/// 200 iterations) minimising `−f` as its `Executor` runs it, written out:
+/// the same arithmetic in the same order, the same choice of the returned
+/// point (the first with the lowest cost, as argmin's `IterState::update`
+/// keeps it), so the same bits, without the executor's per-call set-up and
+/// bookkeeping (a hash map of function counts), which cost about as much
+/// as the window's margin evaluations (tested against argmin).
 pub fn maximise(f: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> Option<(f64, f64)> {
+    let cost = |x: f64| -f(x);
+    let (eps, t) = (tol, 1e-14);
+    let two = 2.0;
+    let c = (3f64 - 5f64.sqrt()) / 2f64;
+    let (mut a, mut b) = (lo, hi);
+    let u0 = a + c * (b - a);
+    let (mut v, mut w, mut x) = (u0, u0, u0);
+    let f0 = cost(u0);
+    let (mut fv, mut fw, mut fx) = (f0, f0, f0);
+    let (mut e, mut d) = (0.0f64, 0.0f64);
+    // argmin's best parameter: replaced on a strictly lower cost, or when
+    // both costs are infinite of one sign.
+    let mut best: Option<f64> = None;
+    let mut best_cost = f64::INFINITY;
+    let update = |best: &mut Option<f64>, best_cost: &mut f64, cost: f64, param: f64| {
+        if cost < *best_cost
+            || (cost.is_infinite()
+                && best_cost.is_infinite()
+                && cost.is_sign_positive() == best_cost.is_sign_positive())
+        {
+            *best = Some(param);
+            *best_cost = cost;
+        }
+    };
+    update(&mut best, &mut best_cost, fx, x);
+    let mut iter = 0u32;
+    while iter < 200 && best_cost > f64::NEG_INFINITY {
+        let tol = eps * x.abs() + t;
+        let m = (a + b) / two;
+        if (x - m).abs() <= two * tol - (b - a) / two {
+            update(&mut best, &mut best_cost, fx, x);
+            break;
+        }
+        let p = (x - v) * (x - v) * (fx - fw) - (x - w) * (x - w) * (fx - fv);
+        let q = two * ((x - w) * (fx - fv) - (x - v) * (fx - fw));
+        let (p, q) = if q >= 0.0 { (p, q) } else { (-p, -q) };
+        d = if e.abs() <= tol || p < q * (a - x) || p > q * (b - x) || two * p.abs() >= q * e.abs()
+        {
+            e = if x < m { b } else { a } - x;
+            c * e
+        } else {
+            e = d;
+            let d = p / q;
+            if x + d - a < two * tol || b - x - d < two * tol {
+                (m - x).signum() * tol
+            } else {
+                d
+            }
+        };
+        let u = x + if d.abs() >= tol { d } else { d.signum() * tol };
+        let fu = cost(u);
+        if fu <= fx {
+            if u < x {
+                b = x;
+            } else {
+                a = x;
+            }
+            v = w;
+            fv = fw;
+            w = x;
+            fw = fx;
+            x = u;
+            fx = fu;
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                v = w;
+                fv = fw;
+                w = u;
+                fw = fu;
+            } else if fu <= fv || v == x || v == w {
+                v = u;
+                fv = fu;
+            }
+        }
+        update(&mut best, &mut best_cost, fx, x);
+        iter += 1;
+    }
+    let x = best?;
+    Some((x, f(x)))
+}
+
+/// [`maximise`] through argmin's executor: the reference it is tested
+/// against.
+#[cfg(test)]
+fn maximise_argmin(f: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> Option<(f64, f64)> {
     let solver = BrentOpt::new(lo, hi).set_tolerance(tol, 1e-14);
     let res = Executor::new(Scalar(|x| -f(x)), solver)
         .configure(|s| s.max_iters(200))
@@ -152,6 +254,31 @@ pub fn maximise(f: impl Fn(f64) -> f64, lo: f64, hi: f64, tol: f64) -> Option<(f
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn maximise_is_argmin_s_brent_bit_for_bit() {
+        // Smooth, flat, kinked, with plateaus, −∞ in parts and everywhere:
+        // the written-out iteration returns argmin's point and value exactly.
+        let fs: Vec<Box<dyn Fn(f64) -> f64>> = vec![
+            Box::new(f64::sin),
+            Box::new(|x| -(x - 0.3).powi(2)),
+            Box::new(|x| -(x - 0.3).abs()),
+            Box::new(|x| (x * 3.0).floor()),
+            Box::new(|x| if x < 1.2 { f64::NEG_INFINITY } else { -x }),
+            Box::new(|_| f64::NEG_INFINITY),
+            Box::new(|x| (5.0 * x).sin() * (-x).exp()),
+        ];
+        for f in &fs {
+            for (lo, hi) in [(0.0, 2.0), (-1.0, 3.0), (1.0, 1.0 + 1e-9)] {
+                for tol in [1e-10, 1e-6] {
+                    let ours = maximise(f, lo, hi, tol).map(|(x, y)| (x.to_bits(), y.to_bits()));
+                    let theirs =
+                        maximise_argmin(f, lo, hi, tol).map(|(x, y)| (x.to_bits(), y.to_bits()));
+                    assert_eq!(ours, theirs, "[{lo}, {hi}] tol {tol}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn finds_a_known_root_and_maximum() {
