@@ -599,6 +599,8 @@ struct Tracker {
     values: Vec<f64>,
     at: Vec<f64>,
     guesses: Vec<f64>,
+    /// `|ω0 − at_j|` at the `ω0` being continued to (0 once refreshed).
+    since: Vec<f64>,
     /// Sampled local maxima: grid index, maximum found on each side, and the
     /// `ω0` each was found at.
     candidates: Vec<(usize, [f64; 2], [f64; 2])>,
@@ -626,6 +628,7 @@ impl Tracker {
             values: vec![f64::NAN; n],
             at: vec![f64::NAN; n],
             guesses: vec![f64::NAN; n],
+            since: vec![f64::NAN; n],
             thetas,
             candidates: Vec::new(),
             edges: Vec::new(),
@@ -698,6 +701,7 @@ impl Tracker {
         }
         self.values[j] = m;
         self.at[j] = w0;
+        self.since[j] = 0.0;
     }
 
     /// Evaluate grid point `j` again; a changed sign is a changed decision.
@@ -721,16 +725,16 @@ impl Tracker {
     }
 
     /// The stored value of grid point `j` surely has its sign at `ω0`.
-    fn sign_sure(&self, j: usize, w0: f64) -> bool {
+    fn sign_sure(&self, j: usize) -> bool {
         let v = self.values[j];
         // −∞ (a fall) is re-checked by the turn-by-turn refresh.
-        !v.is_finite() || v.abs() > self.rate * (w0 - self.at[j]).abs()
+        !v.is_finite() || v.abs() > self.rate * self.since[j]
     }
 
     /// The comparison of grid points `j` and `k` surely holds at `ω0`.
-    fn order_sure(&self, j: usize, k: usize, w0: f64) -> bool {
+    fn order_sure(&self, j: usize, k: usize) -> bool {
         let (a, b) = (self.values[j], self.values[k]);
-        let drift = self.rate * ((w0 - self.at[j]).abs() + (w0 - self.at[k]).abs());
+        let drift = self.rate * (self.since[j] + self.since[k]);
         !a.is_finite() || !b.is_finite() || (a - b).abs() > drift
     }
 
@@ -794,11 +798,14 @@ impl Tracker {
         }
         let w0 = td.omega0_rad_s;
         let n = self.thetas.len();
+        for (since, &at) in self.since.iter_mut().zip(&self.at) {
+            *since = (w0 - at).abs();
+        }
         // Grid signs, one point refreshed in turn whatever its margin.
         self.refresh(td, self.cursor, evaluations)?;
         self.cursor = (self.cursor + 1) % n;
         for j in 0..n {
-            if !self.sign_sure(j, w0) {
+            if !self.sign_sure(j) {
                 self.refresh(td, j, evaluations)?;
             }
         }
@@ -809,7 +816,7 @@ impl Tracker {
                 continue;
             }
             for nb in [j - 1, j + 1] {
-                if !self.order_sure(j, nb, w0) {
+                if !self.order_sure(j, nb) {
                     self.refresh(td, j, evaluations)?;
                     self.refresh(td, nb, evaluations)?;
                 }
@@ -883,7 +890,10 @@ fn refine(
     // The direction from a point towards the edge.
     let towards = |v: f64| if inside(v) != rising { 1.0 } else { -1.0 };
     let nudge = 0.25 * tol;
-    let mut points: Vec<(f64, f64)> = Vec::with_capacity(MAX_EDGE_STEPS + 1);
+    // The points evaluated, in increasing θ0: on the stack, as this runs
+    // for every edge of every window of a band.
+    let mut buf = [(0.0f64, 0.0f64); MAX_EDGE_STEPS + 1];
+    let mut len = 0usize;
     let mut prev = {
         let x = predicted.clamp(lo, hi);
         (x, f(x))
@@ -891,7 +901,8 @@ fn refine(
     if !prev.1.is_finite() {
         return None;
     }
-    points.push(prev);
+    buf[0] = prev;
+    len += 1;
     let mut x = if slope.is_finite() && slope != 0.0 {
         prev.0 - prev.1 / slope
     } else {
@@ -911,8 +922,11 @@ fn refine(
         if !fx.is_finite() {
             return None;
         }
-        let at = points.partition_point(|p| p.0 < x);
-        points.insert(at, (x, fx));
+        let at = buf[..len].partition_point(|p| p.0 < x);
+        buf.copy_within(at..len, at + 1);
+        buf[at] = (x, fx);
+        len += 1;
+        let points = &buf[..len];
         // Exactly one sign change among the points, in the right direction.
         let mut bracket = None;
         for w in points.windows(2) {
