@@ -255,10 +255,6 @@ impl<'p> Perturbed<'p> {
         let Some((td, theta0)) = self.apply(c, u) else {
             return SampleClass::Unclassified;
         };
-        let m = self.margin(&td, theta0);
-        if m > 0.0 {
-            return SampleClass::Stuck;
-        }
         let outside = |theta: f64| SampleClass::Falls {
             fall: failure::fall_of_lean(theta),
             outside_domain: true,
@@ -269,6 +265,8 @@ impl<'p> Perturbed<'p> {
         if theta0.abs() >= FRAC_PI_2 {
             return outside(theta0);
         }
+        // One evaluation, read as `Perturbed::margin` reads it (the same
+        // expressions in the same order, so the verdict is the same).
         let s = td.margin(theta0, None);
         let theta_i = theta0
             + (td.omega0_rad_s + s.omega_i_rad_s) * self.problem.model.impact_duration_s / 2.0;
@@ -277,6 +275,10 @@ impl<'p> Perturbed<'p> {
         }
         if theta_i.abs() >= FRAC_PI_2 {
             return outside(theta_i);
+        }
+        let m = s.margin_j;
+        if m > 0.0 {
+            return SampleClass::Stuck;
         }
         if !m.is_finite() {
             return SampleClass::Unclassified;
