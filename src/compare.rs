@@ -17,7 +17,6 @@ use std::fmt::Write as _;
 use serde::Serialize;
 
 use crate::charts;
-use crate::flight::Arrival;
 use crate::fmt::num;
 use crate::output::printable;
 use crate::plan::flight::{compare_flight_targets, plan_flight, FlightPlan, FlightTarget};
@@ -108,20 +107,7 @@ pub fn flight_strip(problem: &Problem, t: &FlightTarget, title: &str) -> Option<
         angular_momentum_kg_m2_s: t.angular_momentum_kg_m2_s,
         ..pf.takeoff
     };
-    let ghosts: Vec<f64> = match flight.fly_unchecked(&takeoff, t.open_s) {
-        Arrival::Touchdown(td) => flight
-            .theta0_window(&td, &problem.landing_settings())
-            .iter()
-            .flat_map(|i| {
-                [
-                    (!i.cut_below).then_some(i.theta0_min_rad),
-                    (!i.cut_above).then_some(i.theta0_max_rad),
-                ]
-            })
-            .flatten()
-            .collect(),
-        Arrival::NoLanding(_) => Vec::new(),
-    };
+    let ghosts = flight.ghost_leans(&takeoff, t.open_s, &problem.landing_settings());
     Some(crate::flight::figure::flight_svg(
         &flight,
         &takeoff,

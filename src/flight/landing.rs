@@ -186,8 +186,9 @@ impl FlightLanding {
 /// Which way a state that does not balance falls, from the slack that
 /// fails (the inequalities of [`BalanceBody::margin`]): failing to stop
 /// falls in the direction of rotation, failing to reach the window falls
-/// the other way.
-fn fall_of(b: &BalanceBody, rule: BalanceRule, theta_i: f64, omega_i: f64) -> Fall {
+/// the other way (docs/model.md §11.5). Used by [`Flight::land`] and by
+/// the planner's failure split.
+pub fn fall_direction(b: &BalanceBody, rule: BalanceRule, theta_i: f64, omega_i: f64) -> Fall {
     let k = b.kinetic(omega_i);
     let (a, bb) = (b.theta_f_min(), b.theta_f_max());
     let vt = b.v_toe(theta_i);
@@ -310,8 +311,9 @@ impl Flight {
                     theta_i_rad: imp.theta_i_rad,
                     impulse_n_s: [imp.impulse_x_n_s, imp.impulse_y_n_s],
                     theta_f_rad: bal.theta_f_rad,
-                    fall: (!bal.balanced)
-                        .then(|| fall_of(&body, settings.rule, imp.theta_i_rad, imp.omega_i_rad_s)),
+                    fall: (!bal.balanced).then(|| {
+                        fall_direction(&body, settings.rule, imp.theta_i_rad, imp.omega_i_rad_s)
+                    }),
                 }
             }
             None => LandingOutcome {

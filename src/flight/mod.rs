@@ -102,7 +102,9 @@ mod landing;
 mod window;
 
 pub use error::FlightError;
-pub use landing::{Fall, FlightLanding, LandingOutcome, LandingSettings, RotationError, Verdict};
+pub use landing::{
+    fall_direction, Fall, FlightLanding, LandingOutcome, LandingSettings, RotationError, Verdict,
+};
 pub use window::{OpeningInterval, OpeningSearch, OpeningWindow, TrunkAngleSearch};
 
 use std::f64::consts::{PI, TAU};

@@ -323,21 +323,9 @@ impl FlightRun {
     /// [`FIGURE_EVERY_S`], the touchdown posture with ghosts at the `θ0`
     /// window's balance edges (not the search bounds).
     pub fn svg(&self) -> String {
-        let ghosts: Vec<f64> = match self.flight.fly_unchecked(&self.takeoff, self.open_s) {
-            Arrival::Touchdown(t) => self
-                .flight
-                .theta0_window(&t, &self.settings)
-                .iter()
-                .flat_map(|i| {
-                    [
-                        (!i.cut_below).then_some(i.theta0_min_rad),
-                        (!i.cut_above).then_some(i.theta0_max_rad),
-                    ]
-                })
-                .flatten()
-                .collect(),
-            Arrival::NoLanding(_) => Vec::new(),
-        };
+        let ghosts = self
+            .flight
+            .ghost_leans(&self.takeoff, self.open_s, &self.settings);
         let title = format!(
             "{} — opening at {} s",
             self.problem,

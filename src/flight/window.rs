@@ -234,6 +234,31 @@ impl Flight {
         })
     }
 
+    /// The leans drawn as ghosts over a flight strip's touchdown posture:
+    /// the balance edges (not the search bounds) of the `θ0` window at the
+    /// touchdown of `takeoff` opening at `open_s`; none without a landing.
+    pub fn ghost_leans(
+        &self,
+        takeoff: &Takeoff,
+        open_s: f64,
+        settings: &LandingSettings,
+    ) -> Vec<f64> {
+        match self.fly_unchecked(takeoff, open_s) {
+            Arrival::Touchdown(t) => self
+                .theta0_window(&t, settings)
+                .iter()
+                .flat_map(|i| {
+                    [
+                        (!i.cut_below).then_some(i.theta0_min_rad),
+                        (!i.cut_above).then_some(i.theta0_max_rad),
+                    ]
+                })
+                .flatten()
+                .collect(),
+            Arrival::NoLanding(_) => Vec::new(),
+        }
+    }
+
     /// Every interval of take-off trunk angle (rad) that sticks with the
     /// opening at `open_s`: `[min, max]` pairs (search bounds included as
     /// ends where the interval is cut).

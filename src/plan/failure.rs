@@ -34,7 +34,6 @@
 
 use serde::Serialize;
 
-use crate::balance::{BalanceBody, BalanceRule};
 use crate::flight::{Fall, NoLandingReason, RotationError};
 
 /// How one sample ends (the classes of the module docs).
@@ -258,58 +257,10 @@ impl FailureSplit {
 }
 
 /// Which way a landing that does not balance falls, from the slack that
-/// fails (the inequalities of [`BalanceBody::margin`]): failing to stop
-/// falls in the direction of rotation, failing to reach the window falls
-/// the other way. The same rule as `flight::Flight::land` applies (a copy
-/// of its private `fall_of`, tested against it in
-/// `tests/all/flight_plan.rs`), so a landing after a flight and one of the
-/// plain landing model are split alike.
-pub fn fall_direction(b: &BalanceBody, rule: BalanceRule, theta_i: f64, omega_i: f64) -> Fall {
-    let k = b.kinetic(omega_i);
-    let (a, bb) = (b.theta_f_min(), b.theta_f_max());
-    let vt = b.v_toe(theta_i);
-    let vh = b.v_heel(theta_i);
-    match rule {
-        BalanceRule::Capture => {
-            if omega_i >= 0.0 {
-                let stop = if theta_i <= bb { vh - k } else { -vh - k };
-                let reach = if theta_i >= a { k + vt } else { k - vt };
-                if stop < reach {
-                    Fall::Backward
-                } else {
-                    Fall::Forward
-                }
-            } else {
-                let stop = if theta_i >= a { vt - k } else { -vt - k };
-                let reach = if theta_i <= bb { k + vh } else { k - vh };
-                if stop < reach {
-                    Fall::Forward
-                } else {
-                    Fall::Backward
-                }
-            }
-        }
-        BalanceRule::Paper => {
-            if omega_i > 0.0 {
-                let stop = if theta_i <= bb { vh - k } else { -vh - k };
-                let pass = k + b.v_heel(a) - vh;
-                if stop < pass {
-                    Fall::Backward
-                } else {
-                    Fall::Forward
-                }
-            } else {
-                let stop = if theta_i >= a { vt - k } else { -vt - k };
-                let pass = k + b.v_toe(bb) - vt;
-                if stop < pass {
-                    Fall::Forward
-                } else {
-                    Fall::Backward
-                }
-            }
-        }
-    }
-}
+/// fails: the flight library's rule ([`crate::flight::fall_direction`]),
+/// so a landing after a flight and one of the plain landing model are
+/// split alike.
+pub use crate::flight::fall_direction;
 
 /// The side a lean falls to: `θ < 0` forward.
 pub(crate) fn fall_of_lean(theta: f64) -> Fall {

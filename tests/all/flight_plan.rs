@@ -333,9 +333,11 @@ fn margin_and_time_objectives() {
     assert_eq!(pl.targets[0].optimises, Some(Objective::TimeInWindow));
 }
 
-/// The fall direction of the failure split is the flight library's: on
-/// landings after flights that fall both ways, `fall_direction` on the
-/// post-impact state gives `Flight::land`'s fall.
+/// The failure split classifies a landing after a flight as `Flight::land`
+/// does: on landings that fall both ways, `fall_direction` on a balance
+/// body built here from the touchdown state (mass, Icm, r, foot, g) and
+/// the post-impact state gives `Flight::land`'s fall — the two paths build
+/// the body and read the impact independently.
 #[test]
 fn fall_direction_is_the_flight_librarys() {
     let p = floor_double_back_tuck(None);
