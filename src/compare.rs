@@ -97,7 +97,7 @@ impl StrategyPlan {
 }
 
 /// The flight strip of a flight target (SVG, [`crate::flight::figure::flight_svg`]):
-/// stick figures every 0.1 s from take-off with the target's landing shape,
+/// stick figures every [`crate::flight::summary::FIGURE_EVERY_S`] from take-off with the target's landing shape,
 /// `H` and opening time, the opening marked, the touchdown posture with the
 /// edges of its `θ0` window as ghosts. `None` for a problem without a flight.
 pub fn flight_strip(problem: &Problem, t: &FlightTarget, title: &str) -> Option<String> {
@@ -112,7 +112,7 @@ pub fn flight_strip(problem: &Problem, t: &FlightTarget, title: &str) -> Option<
         &flight,
         &takeoff,
         t.open_s,
-        0.1,
+        crate::flight::summary::FIGURE_EVERY_S,
         &ghosts,
         &printable(&format!("{title} — open at {:.1} ms", 1e3 * t.open_s)),
     ))

@@ -138,21 +138,17 @@ pub fn page(entry: &Entry) -> Result<String, PlotError> {
     if let Some(f) = &r.flight {
         // The flight plan's recommendation leads: it is in the gymnast's
         // own controls (its sentence as `landing plan` prints it).
-        let table = crate::output::flight_plan_table(f);
-        match (
-            f.targets.first(),
-            table.lines().find_map(|l| l.strip_prefix("recommended: ")),
-        ) {
-            (Some(best), Some(sentence)) => {
+        match f.targets.first() {
+            Some(best) => {
                 let _ = writeln!(
                     s,
                     "<p><b>Recommended technique:</b> {} (95 % interval {:.1}–{:.1} %)</p>",
-                    escape(sentence),
+                    escape(&crate::output::flight_recommendation(best)),
                     100.0 * best.stick_probability_ci95[0],
                     100.0 * best.stick_probability_ci95[1]
                 );
             }
-            _ => {
+            None => {
                 let _ = writeln!(
                     s,
                     "<p><b>No technique target:</b> no opening time in the range {}–{} s sticks.</p>",

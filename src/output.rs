@@ -823,6 +823,38 @@ pub fn flight_plan_csv(plans: &[crate::plan::flight::FlightPlan]) -> String {
     csv_text(&header, rows)
 }
 
+/// The recommendation sentence of a flight target, as `landing plan`
+/// prints it after "recommended: " (and a report page leads with it).
+pub fn flight_recommendation(best: &crate::plan::flight::FlightTarget) -> String {
+    let shape = &best.landing_shape;
+    format!(
+        "open at {:.1} ms after take-off ({}), land in hip {:.1}°, knee {:.1}°, shoulder {:.1}°{}, with H {:.2} kg m²/s; touch down after {:.3} s leaning {:.1}° {}; with the [uncertainty] variability you stick it {:.1} % of the time.",
+            1e3 * best.open_s,
+            match (best.opening_interval, best.opening_margin_s) {
+                (Some(i), Some(m)) => format!(
+                    "window {:.1}–{:.1} ms, {:.1} ms early or late still sticks",
+                    1e3 * i.open_min_s,
+                    1e3 * i.open_max_s,
+                    1e3 * m
+                ),
+                _ => "outside the window".to_string(),
+            },
+            shape.hip_flexion_rad.to_degrees(),
+            shape.knee_flexion_rad.to_degrees(),
+            shape.shoulder_flexion_rad.to_degrees(),
+            best.s.map_or(String::new(), |x| format!(" (s = {x:.3})")),
+            best.angular_momentum_kg_m2_s,
+            best.touchdown.map_or(f64::NAN, |t| t.time_s),
+            best.touchdown.map_or(f64::NAN, |t| t.theta0_rad.to_degrees().abs()),
+            if best.touchdown.is_some_and(|t| t.theta0_rad < 0.0) {
+                "forward"
+            } else {
+                "backward"
+            },
+            100.0 * best.stick_probability
+        )
+}
+
 /// A flight plan as a table for people: ms, degrees and percent.
 pub fn flight_plan_table(plan: &crate::plan::flight::FlightPlan) -> String {
     use crate::plan::flight::FlightTarget;
@@ -976,34 +1008,7 @@ pub fn flight_plan_table(plan: &crate::plan::flight::FlightPlan) -> String {
             .map(|(l, t)| (l.clone(), t.optimises, &t.failure_split)),
     );
     if let Some(best) = plan.targets.first() {
-        let shape = &best.landing_shape;
-        let _ = writeln!(
-            s,
-            "\nrecommended: open at {:.1} ms after take-off ({}), land in hip {:.1}°, knee {:.1}°, shoulder {:.1}°{}, with H {:.2} kg m²/s; touch down after {:.3} s leaning {:.1}° {}; with the [uncertainty] variability you stick it {:.1} % of the time.",
-            1e3 * best.open_s,
-            match (best.opening_interval, best.opening_margin_s) {
-                (Some(i), Some(m)) => format!(
-                    "window {:.1}–{:.1} ms, {:.1} ms early or late still sticks",
-                    1e3 * i.open_min_s,
-                    1e3 * i.open_max_s,
-                    1e3 * m
-                ),
-                _ => "outside the window".to_string(),
-            },
-            shape.hip_flexion_rad.to_degrees(),
-            shape.knee_flexion_rad.to_degrees(),
-            shape.shoulder_flexion_rad.to_degrees(),
-            best.s.map_or(String::new(), |x| format!(" (s = {x:.3})")),
-            best.angular_momentum_kg_m2_s,
-            best.touchdown.map_or(f64::NAN, |t| t.time_s),
-            best.touchdown.map_or(f64::NAN, |t| t.theta0_rad.to_degrees().abs()),
-            if best.touchdown.is_some_and(|t| t.theta0_rad < 0.0) {
-                "forward"
-            } else {
-                "backward"
-            },
-            100.0 * best.stick_probability
-        );
+        let _ = writeln!(s, "\nrecommended: {}", flight_recommendation(best));
         let b = &plan.baseline;
         let _ = writeln!(
             s,

@@ -351,15 +351,18 @@ impl<'p> Model<'p> {
             return SampleClass::Unclassified;
         }
         let fl = flight.fly_and_land_unchecked(&t, open, &self.landing);
+        // `Flight::land` gives a fall margin −∞ exactly when the landing is
+        // outside the model's domain (docs/model.md §11.5).
+        let outside_domain = fl.landing.is_some_and(|l| l.margin_j == f64::NEG_INFINITY);
         match fl.verdict {
             Verdict::Stuck => SampleClass::Stuck,
             Verdict::FallsForward => SampleClass::Falls {
                 fall: Fall::Forward,
-                outside_domain: false,
+                outside_domain,
             },
             Verdict::FallsBackward => SampleClass::Falls {
                 fall: Fall::Backward,
-                outside_domain: false,
+                outside_domain,
             },
             Verdict::NoLanding(reason) => SampleClass::NoLanding {
                 reason,
@@ -800,7 +803,10 @@ fn plan_with(
         uncertainty: f.uncertainty,
         open_range_s: model.open_range,
         s_range,
-        angular_momentum_range_kg_m2_s: [h_sign * h_range[0], h_sign * h_range[1]],
+        angular_momentum_range_kg_m2_s: {
+            let [a, b] = [h_sign * h_range[0], h_sign * h_range[1]];
+            [a.min(b), a.max(b)]
+        },
         targets,
         baseline,
         flights: model.flown.load(AtomicOrdering::Relaxed),

@@ -201,9 +201,12 @@ impl<'p> Perturbed<'p> {
             return None;
         }
         let icm = raw.clamp(g.inertia_min_kg_m2, g.inertia_max_kg_m2);
+        let direction = h.signum();
         let h = h * (1.0 + s[2] * u[2]);
         let omega0 = h / icm;
-        let vx0 = d.vx0_m_s + s[3] * u[3];
+        // Mirrored with the somersault (as the flight planner's draws): a
+        // forward problem's draws are its backward mirror's, sample for sample.
+        let vx0 = d.vx0_m_s + direction * (s[3] * u[3]);
         let vy0 = d.vy0_m_s + s[4] * u[4];
         let shift = omega0 * s[0] * u[0];
         let finite = [h, omega0, vx0, vy0, shift, icm];

@@ -65,6 +65,10 @@ pub const PAPER_RELEASES: [PaperRelease; 2] = [
     },
 ];
 
+/// Half-width of the release trunk-angle search around the solved angle
+/// (rad).
+pub const RELEASE_ANGLE_SEARCH_RAD: f64 = 0.5;
+
 /// Duration of the double's arm drop after release (s): an assumption.
 pub const DOUBLE_ARM_DROP_S: f64 = 0.3;
 
@@ -84,18 +88,21 @@ pub struct FlownDismount {
     /// The landing window of `θ0` at the paper's touchdown state (rad):
     /// `[min, max]` of each interval.
     pub theta0_window_rad: Vec<[f64; 2]>,
-    /// The window's centre (rad), the target.
-    pub theta0_target_rad: f64,
+    /// The widest (uncut) window interval's centre (rad), the target;
+    /// `None` without a window.
+    pub theta0_target_rad: Option<f64>,
     /// Release CM height above the mat that makes the touchdown come at the
-    /// paper's flight time (m).
-    pub release_cm_height_m: f64,
-    /// Trunk rotation from release to touchdown (rad).
-    pub rotation_rad: f64,
+    /// paper's flight time (m); `None` without a target.
+    pub release_cm_height_m: Option<f64>,
+    /// Trunk rotation from release to touchdown (rad); `None` without a
+    /// landing.
+    pub rotation_rad: Option<f64>,
     /// The release trunk angle that arrives at the target (rad, positive
     /// leaning backward); `None` if none in (−π, π) does.
     pub release_trunk_angle_rad: Option<f64>,
     /// Every interval of release trunk angle (rad) that sticks, searched
-    /// over ±0.5 rad around the solved angle.
+    /// over ±0.5 rad around the solved angle ([`RELEASE_ANGLE_SEARCH_RAD`]):
+    /// an end at the search bound is not an edge.
     pub release_trunk_angle_window_rad: Vec<[f64; 2]>,
     /// The touchdown flown from the solved release (a check of the
     /// construction: its time is the paper's and its lean the target).
@@ -199,10 +206,30 @@ fn fly_one(
         cm_m: [0.0, 0.0],
     };
     let window = flight.theta0_window(&paper_state, settings);
-    let target = window
+    let Some(target) = window
         .iter()
+        .filter(|w| !w.is_cut())
         .max_by(|a, b| a.width_rad().total_cmp(&b.width_rad()))
-        .map_or(0.0, |w| w.centre_rad());
+        .map(|w| w.centre_rad())
+    else {
+        // No landing window at the paper's touchdown state: nothing to aim
+        // at, and nothing solved (the section says so).
+        return Ok(FlownDismount {
+            release,
+            technique,
+            icm_kg_m2: icm,
+            r_m: r,
+            omega0_rad_s: h / icm,
+            theta0_window_rad: Vec::new(),
+            theta0_target_rad: None,
+            release_cm_height_m: None,
+            rotation_rad: None,
+            release_trunk_angle_rad: None,
+            release_trunk_angle_window_rad: Vec::new(),
+            touchdown: None,
+            margin_j: None,
+        });
+    };
     // CM height at touchdown with the ankle at its standing height and the
     // body leaning `target`; the parabola back to release (docs/model.md §11).
     let cm_touchdown = body.ankle_height_m() + r * target.cos();
@@ -228,16 +255,19 @@ fn fly_one(
                 Arrival::Touchdown(td) => Some(td),
                 Arrival::NoLanding(_) => None,
             };
-            let search = TrunkAngleSearch::new((phi0 - 0.5).max(-3.1), (phi0 + 0.5).min(3.1));
+            let search = TrunkAngleSearch::new(
+                (phi0 - RELEASE_ANGLE_SEARCH_RAD).max(-3.1),
+                (phi0 + RELEASE_ANGLE_SEARCH_RAD).min(3.1),
+            );
             let angles = flight.trunk_angle_window(&at, open, settings, &search)?;
             (
                 td,
                 Some(landed.margin_j()),
-                td.map_or(f64::NAN, |t| t.rotation_rad),
+                td.map(|t| t.rotation_rad),
                 angles,
             )
         }
-        None => (None, None, f64::NAN, Vec::new()),
+        None => (None, None, None, Vec::new()),
     };
     Ok(FlownDismount {
         release,
@@ -249,8 +279,8 @@ fn fly_one(
             .iter()
             .map(|w| [w.theta0_min_rad, w.theta0_max_rad])
             .collect(),
-        theta0_target_rad: target,
-        release_cm_height_m: release_cm,
+        theta0_target_rad: Some(target),
+        release_cm_height_m: Some(release_cm),
         rotation_rad: rotation,
         release_trunk_angle_rad: phi0,
         release_trunk_angle_window_rad: angle_window,
@@ -297,10 +327,12 @@ pub fn report_section(flown: &[FlownDismount; 2], s: &mut String) {
         }
     });
     row(s, "target θ0, the window centre (rad)", &|d| {
-        format!("{:.4}", d.theta0_target_rad)
+        opt(d.theta0_target_rad, &|x| format!("{x:.4}"))
     });
     row(s, "rotation in flight (rad)", &|d| {
-        format!("{:.3} ({:.3} turns)", d.rotation_rad, d.rotation_rad / TAU)
+        opt(d.rotation_rad, &|x| {
+            format!("{x:.3} ({:.3} turns)", x / TAU)
+        })
     });
     row(s, "release trunk angle needed (rad)", &|d| {
         opt(d.release_trunk_angle_rad, &|a| {
@@ -326,7 +358,7 @@ pub fn report_section(flown: &[FlownDismount; 2], s: &mut String) {
         }
     });
     row(s, "release CM height above the mat (m)", &|d| {
-        format!("{:.3}", d.release_cm_height_m)
+        opt(d.release_cm_height_m, &|x| format!("{x:.3}"))
     });
     row(
         s,
@@ -339,6 +371,13 @@ pub fn report_section(flown: &[FlownDismount; 2], s: &mut String) {
     let _ = writeln!(s);
     for d in flown {
         let label = d.release.label;
+        if d.theta0_target_rad.is_none() {
+            let _ = writeln!(
+                s,
+                "- The {label}: no landing window at the paper's touchdown state, so nothing to aim at."
+            );
+            continue;
+        }
         let Some(phi0) = d.release_trunk_angle_rad else {
             let _ = writeln!(
                 s,
@@ -354,11 +393,20 @@ pub fn report_section(flown: &[FlownDismount; 2], s: &mut String) {
         let lean = if phi0 >= 0.0 { "back" } else { "forward" };
         match band {
             Some(w) => {
+                // An end at the search bound is not an edge: the band is then
+                // at least this wide.
+                let cut = w[0] <= phi0 - RELEASE_ANGLE_SEARCH_RAD + 1e-9
+                    || w[1] >= phi0 + RELEASE_ANGLE_SEARCH_RAD - 1e-9;
+                let (wide, whole) = if cut {
+                    ("at least ", "the search's bound; the tolerance is wider")
+                } else {
+                    ("", "the whole tolerance on the release orientation")
+                };
                 let _ = writeln!(
                     s,
                     "- The {label}: reachable. Released with the trunk {:.1}° {lean} from the vertical it \
                      lands at the window centre; released anywhere from {:+.1}° to {:+.1}° it sticks, a \
-                     band {:.1}° wide, which is the whole tolerance on the release orientation.",
+                     band {wide}{:.1}° wide, which is {whole}.",
                     phi0.abs().to_degrees(),
                     w[0].to_degrees(),
                     w[1].to_degrees(),

@@ -699,8 +699,9 @@ fn paper_dismounts_are_reachable_in_flight() {
     for d in &flown {
         let f = Flight::new(&body.body, &d.technique, G).expect("valid");
         let phi0 = d.release_trunk_angle_rad.expect("reachable");
+        let target = d.theta0_target_rad.expect("a window");
         let to = Takeoff {
-            cm_height_m: d.release_cm_height_m,
+            cm_height_m: d.release_cm_height_m.expect("solved"),
             vx_m_s: d.release.vx_m_s,
             vy_m_s: d.release.vy_m_s,
             angular_momentum_kg_m2_s: d.release.angular_momentum_kg_m2_s,
@@ -711,13 +712,14 @@ fn paper_dismounts_are_reachable_in_flight() {
         let fl = f.fly_and_land(&to, open, &set).expect("valid");
         let td = touchdown(fl.arrival);
         assert_abs_diff_eq!(td.time_s, d.release.flight_time_s, epsilon = 1e-9);
-        assert_abs_diff_eq!(td.theta0_rad, d.theta0_target_rad, epsilon = 1e-9);
+        assert_abs_diff_eq!(td.theta0_rad, target, epsilon = 1e-9);
         assert!(fl.stuck(), "{}", d.release.label);
         // The target is the window's centre, computed on the paper's state.
         let [w] = d.theta0_window_rad[..] else {
             panic!("{}: one window expected", d.release.label)
         };
-        assert_abs_diff_eq!(d.theta0_target_rad, 0.5 * (w[0] + w[1]), epsilon = 1e-15);
+        assert_abs_diff_eq!(target, 0.5 * (w[0] + w[1]), epsilon = 1e-15);
+        assert_eq!(d.rotation_rad, Some(td.rotation_rad));
         let band = d
             .release_trunk_angle_window_rad
             .iter()
@@ -743,7 +745,7 @@ fn paper_dismounts_are_reachable_in_flight() {
             );
         }
         println!(
-            "paper {}: rotation {:.4} rad, release trunk angle {phi0:.4} rad, band {band:?}",
+            "paper {}: rotation {:?} rad, release trunk angle {phi0:.4} rad, band {band:?}",
             d.release.label, d.rotation_rad
         );
     }

@@ -1047,9 +1047,10 @@ fn the_readme_flight_block_is_valid_and_shows_the_defaults() {
 /// 1e-9: the targets come from the same edge solves, 1e-12 rad, and the
 /// same optimiser steps on mirrored numbers) — and the same robust radius
 /// (the conic design point is mirror-symmetric; 1e-6 relative, clarabel's
-/// tolerance). The Monte Carlo draws are not mirrored, so the stick
-/// probabilities agree within their sampling error: |Δp| ≤ 4 standard
-/// errors of a difference of two independent 20 000-sample estimates.
+/// tolerance). The Monte Carlo draws are mirrored with the somersault (the
+/// `vx0` draw changes sign with `H`), so the stick probabilities are equal
+/// sample for sample: a verdict could differ only for a sample within the
+/// 1e-12 rounding of an edge, which 20 000 draws do not meet.
 #[test]
 fn forward_problem_plans_as_the_mirror_of_the_backward_one() {
     let (back, fwd) = mirrored_paper_double();
@@ -1073,13 +1074,10 @@ fn forward_problem_plans_as_the_mirror_of_the_backward_one() {
             (Some(x), Some(y)) => approx::assert_relative_eq!(x, y, max_relative = 1e-6),
             other => panic!("radius: {other:?}"),
         }
-        let p = 0.5 * (b.stick_probability + f.stick_probability);
-        let se = (2.0 * p * (1.0 - p) / 20_000.0).sqrt();
-        assert!(
-            (b.stick_probability - f.stick_probability).abs() <= 4.0 * se,
-            "{} vs {}",
-            b.stick_probability,
-            f.stick_probability
+        assert_eq!(b.stick_probability, f.stick_probability);
+        assert_eq!(
+            b.failure_split.falls_forward,
+            f.failure_split.falls_backward
         );
         // Under-rotation is a forward fall going backward, a backward fall
         // going forward: the split's meaning follows the somersault.

@@ -106,11 +106,13 @@ fn compare_meets_touchdown_strategies_on_stick_probability() {
         .expect("p");
     assert!(rows[0].get("flight_target").is_none());
     let (r0, r1) = (rows[0]["rank"].as_u64(), rows[1]["rank"].as_u64());
-    if p_touchdown > p_flight {
-        assert_eq!((r0, r1), (Some(1), Some(2)));
-    } else if p_flight > p_touchdown {
-        assert_eq!((r0, r1), (Some(2), Some(1)));
-    }
+    // Ranked by stick probability alone; a tie keeps the input order.
+    let want = if p_flight > p_touchdown {
+        (Some(2), Some(1))
+    } else {
+        (Some(1), Some(2))
+    };
+    assert_eq!((r0, r1), want, "{p_touchdown} vs {p_flight}");
 }
 
 #[test]
