@@ -64,6 +64,19 @@ use crate::problem::Problem;
 use crate::stats::Rng;
 use crate::window::WindowSettings;
 
+/// An evaluation read against the model's domain ([`Perturbed::domain_eval`]).
+enum DomainEval {
+    /// `θ0` or `θi` is NaN: no direction to give.
+    Undefined,
+    /// `|θ0|` or `|θi|` ≥ π/2 (the lean given): a fall outside the domain.
+    Outside(f64),
+    /// Inside the domain: the margin (J) and the post-impact state.
+    Inside {
+        margin_j: f64,
+        theta_i: f64,
+        omega_i: f64,
+    },
+}
 /// Standard normal perturbations shared by every candidate (common random
 /// numbers), drawn once from the seed.
 pub struct Samples {
@@ -224,22 +237,41 @@ impl<'p> Perturbed<'p> {
         Some((td, c.theta0 + shift))
     }
 
-    /// The balance margin (J) at `θ0` on the model's domain: −∞ where
-    /// `|θ0| ≥ π/2`, where the impact has no root, or where `|θi| ≥ π/2`.
-    pub(super) fn margin(&self, td: &Touchdown, theta0: f64) -> f64 {
-        // `in_domain` is false for NaN too.
-        let in_domain = |t: f64| t.abs() < FRAC_PI_2;
-        if !in_domain(theta0) {
-            return f64::NEG_INFINITY;
+    /// One evaluation at `θ0` read against the model's domain
+    /// (docs/model.md §2): the one place both [`Perturbed::margin`] and
+    /// [`Perturbed::classify`] take it from, so that a verdict and its class
+    /// never disagree.
+    fn domain_eval(&self, td: &Touchdown, theta0: f64) -> DomainEval {
+        if theta0.is_nan() {
+            return DomainEval::Undefined;
+        }
+        if theta0.abs() >= FRAC_PI_2 {
+            return DomainEval::Outside(theta0);
         }
         let s = td.margin(theta0, None);
         // θi = θ0 + (ω0 + ωi) Δt / 2 (eq. 3's companion, as impact.rs).
         let theta_i = theta0
             + (td.omega0_rad_s + s.omega_i_rad_s) * self.problem.model.impact_duration_s / 2.0;
-        if !in_domain(theta_i) || s.margin_j.is_nan() {
-            return f64::NEG_INFINITY;
+        if theta_i.is_nan() {
+            return DomainEval::Undefined;
         }
-        s.margin_j
+        if theta_i.abs() >= FRAC_PI_2 {
+            return DomainEval::Outside(theta_i);
+        }
+        DomainEval::Inside {
+            margin_j: s.margin_j,
+            theta_i,
+            omega_i: s.omega_i_rad_s,
+        }
+    }
+
+    /// The balance margin (J) at `θ0` on the model's domain: −∞ where
+    /// `|θ0| ≥ π/2`, where the impact has no root, or where `|θi| ≥ π/2`.
+    pub(super) fn margin(&self, td: &Touchdown, theta0: f64) -> f64 {
+        match self.domain_eval(td, theta0) {
+            DomainEval::Inside { margin_j, .. } if !margin_j.is_nan() => margin_j,
+            _ => f64::NEG_INFINITY,
+        }
     }
 
     /// Whether the landing `c` perturbed by `u` sticks: the reference
@@ -258,37 +290,22 @@ impl<'p> Perturbed<'p> {
         let Some((td, theta0)) = self.apply(c, u) else {
             return SampleClass::Unclassified;
         };
-        let outside = |theta: f64| SampleClass::Falls {
-            fall: failure::fall_of_lean(theta),
-            outside_domain: true,
-        };
-        if theta0.is_nan() {
-            return SampleClass::Unclassified;
-        }
-        if theta0.abs() >= FRAC_PI_2 {
-            return outside(theta0);
-        }
-        // One evaluation, read as `Perturbed::margin` reads it (the same
-        // expressions in the same order, so the verdict is the same).
-        let s = td.margin(theta0, None);
-        let theta_i = theta0
-            + (td.omega0_rad_s + s.omega_i_rad_s) * self.problem.model.impact_duration_s / 2.0;
-        if theta_i.is_nan() {
-            return SampleClass::Unclassified;
-        }
-        if theta_i.abs() >= FRAC_PI_2 {
-            return outside(theta_i);
-        }
-        let m = s.margin_j;
-        if m > 0.0 {
-            return SampleClass::Stuck;
-        }
-        if !m.is_finite() {
-            return SampleClass::Unclassified;
-        }
-        SampleClass::Falls {
-            fall: failure::fall_direction(td.body(), self.rule, theta_i, s.omega_i_rad_s),
-            outside_domain: false,
+        match self.domain_eval(&td, theta0) {
+            DomainEval::Undefined => SampleClass::Unclassified,
+            DomainEval::Outside(theta) => SampleClass::Falls {
+                fall: failure::fall_of_lean(theta),
+                outside_domain: true,
+            },
+            DomainEval::Inside { margin_j, .. } if margin_j > 0.0 => SampleClass::Stuck,
+            DomainEval::Inside { margin_j, .. } if !margin_j.is_finite() => {
+                SampleClass::Unclassified
+            }
+            DomainEval::Inside {
+                theta_i, omega_i, ..
+            } => SampleClass::Falls {
+                fall: failure::fall_direction(td.body(), self.rule, theta_i, omega_i),
+                outside_domain: false,
+            },
         }
     }
 
