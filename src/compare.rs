@@ -646,30 +646,10 @@ pub fn svgs(strategies: &[StrategyResult]) -> Result<Vec<(String, String)>, Plot
         .filter_map(|(_, _, p)| p.strip.clone())
         .collect();
     if !strips.is_empty() {
-        out.push(("compare-flights.svg".to_string(), svg_column(&strips)));
+        out.push((
+            "compare-flights.svg".to_string(),
+            crate::output::svg_column(&strips),
+        ));
     }
     Ok(out)
-}
-
-/// Several SVG documents one above the other in one (each nested at its own
-/// height, read from its `height="…"`).
-pub fn svg_column(items: &[String]) -> String {
-    let size = |svg: &str, attr: &str| -> f64 {
-        let key = format!("{attr}=\"");
-        svg.find(&key)
-            .and_then(|i| svg[i + key.len()..].split('"').next()?.parse().ok())
-            .unwrap_or(0.0)
-    };
-    let width = items.iter().map(|s| size(s, "width")).fold(0.0, f64::max);
-    let height: f64 = items.iter().map(|s| size(s, "height")).sum();
-    let mut out = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" viewBox=\"0 0 {width:.0} {height:.0}\">\n"
-    );
-    let mut y = 0.0;
-    for svg in items {
-        out.push_str(&svg.replacen("<svg ", &format!("<svg x=\"0\" y=\"{y:.0}\" "), 1));
-        y += size(svg, "height");
-    }
-    out.push_str("</svg>\n");
-    out
 }

@@ -125,25 +125,39 @@ pub fn posture_svg(
 /// Several SVG documents side by side in one (each nested at its own width,
 /// read from its `width="…"`).
 pub fn svg_row(items: &[String]) -> String {
+    svg_stack(items, false)
+}
+
+/// Several SVG documents one above the other in one (each nested at its
+/// own height).
+pub fn svg_column(items: &[String]) -> String {
+    svg_stack(items, true)
+}
+
+fn svg_stack(items: &[String], vertical: bool) -> String {
     let size = |svg: &str, attr: &str| -> f64 {
         let key = format!("{attr}=\"");
         svg.find(&key)
-            .and_then(|i| {
-                let rest = &svg[i + key.len()..];
-                rest.split('"').next()?.parse().ok()
-            })
+            .and_then(|i| svg[i + key.len()..].split('"').next()?.parse().ok())
             .unwrap_or(0.0)
     };
-    let width: f64 = items.iter().map(|s| size(s, "width")).sum();
-    let height = items.iter().map(|s| size(s, "height")).fold(0.0, f64::max);
+    let along = if vertical { "height" } else { "width" };
+    let across = if vertical { "width" } else { "height" };
+    let length: f64 = items.iter().map(|s| size(s, along)).sum();
+    let breadth = items.iter().map(|s| size(s, across)).fold(0.0, f64::max);
+    let (width, height) = if vertical {
+        (breadth, length)
+    } else {
+        (length, breadth)
+    };
     let mut out = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" viewBox=\"0 0 {width:.0} {height:.0}\">\n"
     );
-    let mut x = 0.0;
+    let mut at = 0.0;
     for svg in items {
-        let inner = svg.replacen("<svg ", &format!("<svg x=\"{x:.0}\" y=\"0\" "), 1);
-        out.push_str(&inner);
-        x += size(svg, "width");
+        let (x, y) = if vertical { (0.0, at) } else { (at, 0.0) };
+        out.push_str(&svg.replacen("<svg ", &format!("<svg x=\"{x:.0}\" y=\"{y:.0}\" "), 1));
+        at += size(svg, along);
     }
     out.push_str("</svg>\n");
     out

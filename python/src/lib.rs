@@ -457,31 +457,13 @@ impl PyProblem {
     /// released.
     #[pyo3(signature = (open_s = None))]
     fn flight<'py>(&self, py: Python<'py>, open_s: Option<f64>) -> PyResult<Bound<'py, PyAny>> {
-        use landing::flight::summary::{summarise, SummaryError};
-        use landing::flight::FlightError;
+        use landing::flight::summary::summarise;
         let problem = &self.inner;
-        let doc = py.detach(|| summarise(problem, open_s)).map_err(|e| {
-            // As the CLI: a given open_s out of range is named as the
-            // argument; every other error is the library's message.
-            match (e, open_s) {
-                (
-                    SummaryError::Invalid {
-                        file,
-                        error:
-                            FlightError::Invalid {
-                                key: "technique.open_s",
-                                value,
-                                allowed,
-                            },
-                    },
-                    Some(_),
-                ) => Error::Input(format!(
-                    "{file}: open_s = {}: expected {allowed}",
-                    num(value)
-                )),
-                (e, _) => Error::Input(e.to_string()),
-            }
-        })?;
+        // As the CLI: a given open_s out of range is named as the
+        // argument; every other error is the library's message.
+        let doc = py
+            .detach(|| summarise(problem, open_s))
+            .map_err(|e| Error::Input(e.message_naming_open_s("open_s", open_s.is_some())))?;
         from_json(py, &output::json(&doc))
     }
 

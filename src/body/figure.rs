@@ -33,18 +33,7 @@ pub fn escape(text: &str) -> String {
 
 /// Bounding box `[xmin, ymin, xmax, ymax]` of a pose's points (m).
 fn bounds(p: &Pose) -> [f64; 4] {
-    let pts = [
-        p.toe_m,
-        p.heel_m,
-        p.ankle_m,
-        p.knee_m,
-        p.hip_m,
-        p.shoulder_m,
-        p.elbow_m,
-        p.hand_m,
-        p.head_top_m,
-        p.cm_m,
-    ];
+    let pts = p.points();
     let mut b = [
         f64::INFINITY,
         f64::INFINITY,

@@ -356,6 +356,23 @@ pub struct Pose {
 }
 
 impl Pose {
+    /// Every drawn point (toe, heel, ankle, knee, hip, shoulder, elbow,
+    /// hand, head top, CM), for bounding boxes of figures.
+    pub fn points(&self) -> [[f64; 2]; 10] {
+        [
+            self.toe_m,
+            self.heel_m,
+            self.ankle_m,
+            self.knee_m,
+            self.hip_m,
+            self.shoulder_m,
+            self.elbow_m,
+            self.hand_m,
+            self.head_top_m,
+            self.cm_m,
+        ]
+    }
+
     /// The same pose rotated by `angle_rad` (counter-clockwise) about `pivot`
     /// and then moved so that `pivot` lands on `to`.
     pub fn placed(&self, pivot: [f64; 2], angle_rad: f64, to: [f64; 2]) -> Pose {

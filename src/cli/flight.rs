@@ -10,8 +10,6 @@ use std::path::{Path, PathBuf};
 use anyhow::anyhow;
 
 use landing::flight::summary::{FlightRun, FlightSummary, SummaryError};
-use landing::flight::FlightError;
-use landing::fmt::num;
 use landing::output;
 
 use super::failure::{usage, Failure};
@@ -87,23 +85,11 @@ pub fn run(a: Args) -> Result<(), Failure> {
         }
     }
     let problem = load(&a.problem)?;
-    let bad = |e: SummaryError| match (e, a.open_s) {
-        (
-            SummaryError::Invalid {
-                file,
-                error:
-                    FlightError::Invalid {
-                        key: "technique.open_s",
-                        value,
-                        allowed,
-                    },
-            },
-            Some(_),
-        ) => usage(anyhow!(
-            "{file}: flag --open-s = {}: expected {allowed}",
-            num(value)
-        )),
-        (e, _) => usage(e),
+    let bad = |e: SummaryError| {
+        usage(anyhow!(
+            "{}",
+            e.message_naming_open_s("flag --open-s", a.open_s.is_some())
+        ))
     };
     let run = FlightRun::new(&problem, a.open_s).map_err(bad)?;
     let summary = run.summary().map_err(bad)?;

@@ -20,21 +20,6 @@ const MARGIN_PX: f64 = 30.0;
 /// Sideways spread per figure (m).
 const SPREAD_M: f64 = 0.9;
 
-fn points(p: &Pose) -> [[f64; 2]; 10] {
-    [
-        p.toe_m,
-        p.heel_m,
-        p.ankle_m,
-        p.knee_m,
-        p.hip_m,
-        p.shoulder_m,
-        p.elbow_m,
-        p.hand_m,
-        p.head_top_m,
-        p.cm_m,
-    ]
-}
-
 fn shifted(p: &Pose, dx: f64) -> Pose {
     p.placed([0.0, 0.0], 0.0, [dx, 0.0])
 }
@@ -115,7 +100,7 @@ pub fn flight_svg(
         .collect();
     let mut b = [f64::INFINITY, 0.0_f64, f64::NEG_INFINITY, f64::NEG_INFINITY];
     for p in figures.iter().map(|f| &f.1).chain(ghosts.iter()) {
-        for q in points(p) {
+        for q in p.points() {
             b[0] = b[0].min(q[0]);
             b[1] = b[1].min(q[1]);
             b[2] = b[2].max(q[0]);

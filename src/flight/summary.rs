@@ -56,6 +56,30 @@ pub enum SummaryError {
     },
 }
 
+impl SummaryError {
+    /// The message, with a caller-given `open_s` out of range named as
+    /// the caller's argument (`argument`, e.g. `flag --open-s` or
+    /// `open_s`) instead of the problem key; other errors as
+    /// [`std::fmt::Display`]. `open_s_given`: whether the caller passed one.
+    pub fn message_naming_open_s(&self, argument: &str, open_s_given: bool) -> String {
+        match self {
+            SummaryError::Invalid {
+                file,
+                error:
+                    FlightError::Invalid {
+                        key: "technique.open_s",
+                        value,
+                        allowed,
+                    },
+            } if open_s_given => format!(
+                "{file}: {argument} = {}: expected {allowed}",
+                crate::fmt::num(*value)
+            ),
+            other => other.to_string(),
+        }
+    }
+}
+
 /// One interval of the opening window, with its width in ms.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct OpeningWindowEntry {
