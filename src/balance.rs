@@ -101,6 +101,44 @@ pub struct Balance {
     pub theta_f_rad: Option<f64>,
 }
 
+/// The two energy slacks of a post-impact state ([`BalanceBody::slacks`]):
+/// the margin is their minimum, and the one that fails says which way the
+/// body falls (docs/model.md §11.5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Slacks {
+    /// Stopping inside the window: the most braking CoP stops the body by
+    /// the far edge (J).
+    pub stop: f64,
+    /// Reaching the window (`capture`), or not stopping short of it
+    /// (`paper`) (J).
+    pub other: f64,
+    /// The rotation the slacks were taken for is backward (`ωi ≥ 0` for
+    /// `capture`, `ωi > 0` for `paper`).
+    pub rotating_backward: bool,
+}
+
+impl Slacks {
+    fn new(stop: f64, other: f64, rotating_backward: bool) -> Self {
+        Slacks {
+            stop,
+            other,
+            rotating_backward,
+        }
+    }
+
+    /// The balance margin (J): the smaller slack.
+    pub fn margin(&self) -> f64 {
+        self.stop.min(self.other)
+    }
+
+    /// Where the landing does not balance, whether it falls backward (past
+    /// the heel): failing to stop (`stop < other`) falls in the direction
+    /// of rotation, failing to reach the window falls the other way.
+    pub fn falls_backward(&self) -> bool {
+        (self.stop < self.other) == self.rotating_backward
+    }
+}
+
 impl BalanceBody {
     /// The pendulum of a body of `mass_kg` and `icm_kg_m2` whose CM is `r_m`
     /// from the ankle, on a foot reaching `toe_m` forward and `heel_m` back
@@ -176,6 +214,14 @@ impl BalanceBody {
     /// Each inequality's slack is a signed energy, continued across `θi = a`
     /// or `b` so that it stays continuous; the margin is their minimum.
     pub fn margin(&self, rule: BalanceRule, theta_i: f64, omega_i: f64) -> f64 {
+        self.slacks(rule, theta_i, omega_i).margin()
+    }
+
+    /// The two slacks whose minimum is [`BalanceBody::margin`] (J), and the
+    /// sense of rotation that chose them: for `capture`, *stop* and *reach*;
+    /// for `paper`, *stop* and *pass* (the inequalities of
+    /// [`BalanceBody::margin`], same expressions, so the same bits).
+    pub fn slacks(&self, rule: BalanceRule, theta_i: f64, omega_i: f64) -> Slacks {
         let k = self.kinetic(omega_i);
         let (a, b) = (self.a, self.b);
         let c = theta_i.cos();
@@ -186,11 +232,11 @@ impl BalanceBody {
                 if omega_i >= 0.0 {
                     let stop = if theta_i <= b { vh - k } else { -vh - k };
                     let reach = if theta_i >= a { k + vt } else { k - vt };
-                    stop.min(reach)
+                    Slacks::new(stop, reach, true)
                 } else {
                     let stop = if theta_i >= a { vt - k } else { -vt - k };
                     let reach = if theta_i <= b { k + vh } else { k - vh };
-                    stop.min(reach)
+                    Slacks::new(stop, reach, false)
                 }
             }
             BalanceRule::Paper => {
@@ -198,11 +244,11 @@ impl BalanceBody {
                     let stop = if theta_i <= b { vh - k } else { -vh - k };
                     // Kinetic energy left on reaching a under heel braking.
                     let pass = k + self.v_heel_with_cos(a, self.cos_a) - vh;
-                    stop.min(pass)
+                    Slacks::new(stop, pass, true)
                 } else {
                     let stop = if theta_i >= a { vt - k } else { -vt - k };
                     let pass = k + self.v_toe_with_cos(b, self.cos_b) - vt;
-                    stop.min(pass)
+                    Slacks::new(stop, pass, false)
                 }
             }
         }

@@ -19,7 +19,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use serde::Serialize;
 
-use crate::balance::{BalanceBody, BalanceRule};
+use crate::balance::{BalanceBody, BalanceRule, Slacks};
 use crate::impact::{self, ImpactInput};
 use crate::problem::Problem;
 
@@ -111,6 +111,36 @@ pub struct Evaluation {
     /// Why the state is a fall without a balance computation; `None` inside
     /// the model's domain.
     pub outside_domain: Option<OutsideDomain>,
+}
+
+/// How one landing ends, for the planner's failure split
+/// (`plan::failure`): [`Touchdown::outcome`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Balances (margin > 0).
+    Stuck,
+    /// Inside the model's domain and does not balance; falls backward (past
+    /// the heel) or forward, as the failing slack says.
+    Falls {
+        /// Past the heel.
+        backward: bool,
+    },
+    /// Outside the model's domain (`|θ0| ≥ π/2`, or `|θi| ≥ π/2` after
+    /// impact): a fall the way that lean leans (`θ < 0` forward).
+    Outside {
+        /// The lean is backward (`θ ≥ 0`).
+        backward: bool,
+    },
+    /// A fall with no direction: `θ0` NaN, a touchdown number not finite,
+    /// no impact root, or a margin that is not finite.
+    Undefined,
+}
+
+impl Outcome {
+    /// Balances.
+    pub fn sticks(self) -> bool {
+        self == Outcome::Stuck
+    }
 }
 
 /// A margin evaluation on the hot path of the window search.
@@ -276,29 +306,123 @@ impl Touchdown {
             return false;
         }
         let input = self.impact_input(theta0_rad);
+        let judge = |_: &Slacks, m: f64, tol: f64| (m.abs() > tol).then_some(m > 0.0);
+        match self.cut_short(&input, judge) {
+            Ok(verdict) => verdict,
+            Err(root) => self.sample(&input, root).margin_j > 0.0,
+        }
+    }
+
+    /// How the landing at `θ0` ends: exactly [`Touchdown::outcome_full`],
+    /// in fewer impact trials (the certificate of [`Touchdown::balances`];
+    /// a fall's direction is decided early only when the two slacks of
+    /// [`BalanceBody::slacks`] differ by more than twice the margin's
+    /// bound, since each moves by at most that bound).
+    pub fn outcome(&self, theta0_rad: f64) -> Outcome {
+        if !(self.finite && theta0_rad.abs() < FRAC_PI_2) {
+            return self.outcome_full(theta0_rad);
+        }
+        let input = self.impact_input(theta0_rad);
+        let judge = |s: &Slacks, m: f64, tol: f64| {
+            if m > tol {
+                Some(Outcome::Stuck)
+            } else if m < -tol && (s.stop - s.other).abs() > 2.0 * tol {
+                Some(Outcome::Falls {
+                    backward: s.falls_backward(),
+                })
+            } else {
+                None
+            }
+        };
+        match self.cut_short(&input, judge) {
+            Ok(outcome) => outcome,
+            Err(root) => self.outcome_of_root(&input, root),
+        }
+    }
+
+    /// How the landing at `θ0` ends, from the full evaluation (the
+    /// reference [`Touchdown::outcome`] is tested against): outside the
+    /// model's domain by the lean that left it (`|θ0| ≥ π/2`, or `|θi| ≥
+    /// π/2` after impact), [`Outcome::Undefined`] without a lean (`θ0` NaN,
+    /// a touchdown number not finite, no impact root, a margin not finite),
+    /// else stuck iff the margin is positive, or falling the way the failing
+    /// slack says ([`Slacks::falls_backward`]).
+    pub fn outcome_full(&self, theta0_rad: f64) -> Outcome {
+        if theta0_rad.is_nan() {
+            return Outcome::Undefined;
+        }
+        if theta0_rad.abs() >= FRAC_PI_2 {
+            return Outcome::Outside {
+                backward: theta0_rad >= 0.0,
+            };
+        }
+        if !self.finite {
+            return Outcome::Undefined;
+        }
+        let input = self.impact_input(theta0_rad);
+        let root = impact::post_impact_state_with(&input, None, self.quarter_turn_cos).map(|s| s.0);
+        self.outcome_of_root(&input, root)
+    }
+
+    /// [`Touchdown::outcome_full`] once the impact root is known.
+    fn outcome_of_root(&self, input: &ImpactInput, omega_i: Option<f64>) -> Outcome {
+        let Some(omega_i) = omega_i else {
+            return Outcome::Undefined;
+        };
+        let theta_i = impact::theta_i(input, omega_i);
+        if theta_i.is_nan() {
+            return Outcome::Undefined;
+        }
+        if theta_i.abs() >= FRAC_PI_2 {
+            return Outcome::Outside {
+                backward: theta_i >= 0.0,
+            };
+        }
+        let s = self.body.slacks(self.rule, theta_i, omega_i);
+        let m = s.margin();
+        if !m.is_finite() {
+            Outcome::Undefined
+        } else if m > 0.0 {
+            Outcome::Stuck
+        } else {
+            Outcome::Falls {
+                backward: s.falls_backward(),
+            }
+        }
+    }
+
+    /// The cold impact solve of `input`, cut short once `judge` can answer
+    /// from the margin at the current Newton iterate (docs of
+    /// [`Touchdown::balances`]): `judge(slacks, m, tol)` is given the
+    /// slacks and margin `m` at the iterate and a bound `tol` on how far
+    /// the margin at the full solve's root can lie from `m`; `Err` with the
+    /// full solve's root when it never answers.
+    fn cut_short<R>(
+        &self,
+        input: &ImpactInput,
+        judge: impl Fn(&Slacks, f64, f64) -> Option<R>,
+    ) -> Result<R, Option<f64>> {
         let half_dt = input.impact_duration_s / 2.0;
         let b = &self.body;
-        let decide = |omega_i: f64, d: f64| -> Option<bool> {
+        let decide = |omega_i: f64, d: f64| -> Option<R> {
             if omega_i.abs() <= d {
                 return None;
             }
-            let theta_i = impact::theta_i(&input, omega_i);
+            let theta_i = impact::theta_i(input, omega_i);
             if theta_i.abs() + d * half_dt + 1e-12 >= FRAC_PI_2 {
                 return None;
             }
-            let m = b.margin(self.rule, theta_i, omega_i);
+            let s = b.slacks(self.rule, theta_i, omega_i);
+            let m = s.margin();
             if !m.is_finite() {
                 return None;
             }
             let feet = b.r_m + b.toe_m + b.heel_m;
             let lipschitz = b.ia_kg_m2 * (omega_i.abs() + d) + b.weight_n * feet * half_dt;
             let energies = b.kinetic(omega_i.abs() + d) + b.weight_n * feet * (theta_i.abs() + 4.0);
-            (m.abs() > lipschitz * d + 1e-12 * energies).then_some(m > 0.0)
+            judge(&s, m, lipschitz * d + 1e-12 * energies)
         };
-        match impact::cold_root_or(&input, self.quarter_turn_cos, decide) {
-            Ok(verdict) => verdict,
-            Err(root) => self.sample(&input, root).margin_j > 0.0,
-        }
+        impact::cold_root_or(input, self.quarter_turn_cos, decide)
     }
 
     /// Full evaluation at `θ0`; a state outside the model's domain is a fall
@@ -364,16 +488,19 @@ mod tests {
     use super::*;
     use crate::window::{window, WindowSettings};
 
-    /// `balances` is the sign of `margin` (no guess) on every state tried:
+    /// `balances` is the sign of `margin` (no guess), and `outcome` is
+    /// `outcome_full` (whose verdict is that sign), on every state tried:
     /// the paper dismounts, both rules, the whole `ω0` range and perturbed
     /// take-off velocities, `θ0` on a fine grid, across the domain bound and
     /// at distances from 1e-15 to 1e-2 rad of every window edge (where the
     /// margin is within any error bound of 0 and the early verdict must
-    /// defer to the full solve).
+    /// defer to the full solve), and likewise around every switch of a
+    /// fall's direction.
     #[test]
     fn balances_is_the_sign_of_the_margin() {
         let mut states = 0u32;
         let mut near_edges = 0u32;
+        let mut near_switches = 0u32;
         for name in ["paper-single", "paper-double"] {
             let problem = Problem::builtin(name).expect("built in");
             let (lo, hi) = problem.omega0_range();
@@ -403,9 +530,43 @@ mod tests {
                                 thetas.push(edge);
                             }
                         }
+                        // And around every switch of a fall's direction
+                        // (where the two slacks are equal and the early
+                        // outcome must defer to the full solve).
+                        let grid = thetas.clone();
+                        for w in grid.windows(2) {
+                            let (mut a, mut b) = (w[0], w[1]);
+                            let side = |t: f64| match td.outcome_full(t) {
+                                Outcome::Falls { backward } => Some(backward),
+                                _ => None,
+                            };
+                            let (Some(sa), Some(sb)) = (side(a), side(b)) else {
+                                continue;
+                            };
+                            if sa == sb || b <= a {
+                                continue;
+                            }
+                            for _ in 0..60 {
+                                let m = 0.5 * (a + b);
+                                if side(m) == Some(sa) {
+                                    a = m;
+                                } else {
+                                    b = m;
+                                }
+                            }
+                            for e in -15..=-2 {
+                                let dist = 10f64.powi(e);
+                                thetas.extend([a - dist, b + dist]);
+                                near_switches += 2;
+                            }
+                            thetas.extend([a, b]);
+                        }
                         for t in thetas {
                             let reference = td.margin(t, None).margin_j > 0.0;
                             assert_eq!(td.balances(t), reference, "{name} {rule:?} ω0 {w0} θ0 {t}");
+                            let full = td.outcome_full(t);
+                            assert_eq!(full.sticks(), reference, "{name} {rule:?} ω0 {w0} θ0 {t}");
+                            assert_eq!(td.outcome(t), full, "{name} {rule:?} ω0 {w0} θ0 {t}");
                             states += 1;
                         }
                     }
@@ -414,8 +575,8 @@ mod tests {
         }
         // The loops ran: 2 problems × 2 rules × 13 ω0 × 3 velocities.
         assert!(
-            states > 50_000 && near_edges > 1_000,
-            "{states} {near_edges}"
+            states > 50_000 && near_edges > 1_000 && near_switches > 100,
+            "{states} {near_edges} {near_switches}"
         );
     }
 }

@@ -189,49 +189,10 @@ impl FlightLanding {
 /// the other way (docs/model.md §11.5). Used by [`Flight::land`] and by
 /// the planner's failure split.
 pub fn fall_direction(b: &BalanceBody, rule: BalanceRule, theta_i: f64, omega_i: f64) -> Fall {
-    let k = b.kinetic(omega_i);
-    let (a, bb) = (b.theta_f_min(), b.theta_f_max());
-    let vt = b.v_toe(theta_i);
-    let vh = b.v_heel(theta_i);
-    match rule {
-        BalanceRule::Capture => {
-            if omega_i >= 0.0 {
-                let stop = if theta_i <= bb { vh - k } else { -vh - k };
-                let reach = if theta_i >= a { k + vt } else { k - vt };
-                if stop < reach {
-                    Fall::Backward
-                } else {
-                    Fall::Forward
-                }
-            } else {
-                let stop = if theta_i >= a { vt - k } else { -vt - k };
-                let reach = if theta_i <= bb { k + vh } else { k - vh };
-                if stop < reach {
-                    Fall::Forward
-                } else {
-                    Fall::Backward
-                }
-            }
-        }
-        BalanceRule::Paper => {
-            if omega_i > 0.0 {
-                let stop = if theta_i <= bb { vh - k } else { -vh - k };
-                let pass = k + b.v_heel(a) - vh;
-                if stop < pass {
-                    Fall::Backward
-                } else {
-                    Fall::Forward
-                }
-            } else {
-                let stop = if theta_i >= a { vt - k } else { -vt - k };
-                let pass = k + b.v_toe(bb) - vt;
-                if stop < pass {
-                    Fall::Forward
-                } else {
-                    Fall::Backward
-                }
-            }
-        }
+    if b.slacks(rule, theta_i, omega_i).falls_backward() {
+        Fall::Backward
+    } else {
+        Fall::Forward
     }
 }
 

@@ -35,6 +35,7 @@
 use serde::Serialize;
 
 use crate::flight::{Fall, NoLandingReason, RotationError};
+use crate::model::Outcome;
 
 /// How one sample ends (the classes of the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -59,6 +60,32 @@ pub enum SampleClass {
     },
     /// A failure with no direction (module docs).
     Unclassified,
+}
+
+impl From<Outcome> for SampleClass {
+    /// A landing model's outcome ([`crate::model::Touchdown::outcome`]) as
+    /// its class.
+    fn from(o: Outcome) -> SampleClass {
+        let fall = |backward: bool| {
+            if backward {
+                Fall::Backward
+            } else {
+                Fall::Forward
+            }
+        };
+        match o {
+            Outcome::Stuck => SampleClass::Stuck,
+            Outcome::Falls { backward } => SampleClass::Falls {
+                fall: fall(backward),
+                outside_domain: false,
+            },
+            Outcome::Outside { backward } => SampleClass::Falls {
+                fall: fall(backward),
+                outside_domain: true,
+            },
+            Outcome::Undefined => SampleClass::Unclassified,
+        }
+    }
 }
 
 /// The rotation error of a fall in a somersault of sign `direction`
@@ -195,12 +222,6 @@ impl Tally {
         self
     }
 
-    /// Add `n` samples known to stick (without classifying them).
-    pub(crate) fn with_stuck(mut self, n: u64) -> Tally {
-        self.stuck += n;
-        self
-    }
-
     /// The split, for a somersault of sign `direction` (`sign(H)`).
     pub(crate) fn split(&self, direction: f64) -> FailureSplit {
         let no_landing: u64 = self.reasons.iter().sum();
@@ -261,12 +282,3 @@ impl FailureSplit {
 /// so a landing after a flight and one of the plain landing model are
 /// split alike.
 pub use crate::flight::fall_direction;
-
-/// The side a lean falls to: `θ < 0` forward.
-pub(crate) fn fall_of_lean(theta: f64) -> Fall {
-    if theta < 0.0 {
-        Fall::Forward
-    } else {
-        Fall::Backward
-    }
-}

@@ -53,6 +53,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::balance::BalanceRule;
+use crate::model::Outcome;
 use crate::problem::{Problem, Uncertainty};
 use crate::stats;
 use crate::window::{self, Interval, WindowSettings};
@@ -316,30 +317,23 @@ impl Perturbed<'_> {
         ))
     }
 
-    /// The failure split of `c` on `samples`, given its outcomes there:
-    /// the samples that stick are counted, the others classified
-    /// ([`Perturbed::classify`]); empty if `outcomes` is.
-    fn failure_split(&self, c: Choice, outcomes: &[bool], samples: &Samples) -> FailureSplit {
+    /// The failure split of `c` from its outcomes on the plan's samples
+    /// (each sample's class, [`crate::model::Touchdown::outcome`]); empty if
+    /// there are none.
+    fn failure_split(&self, c: Choice, outcomes: &[Outcome], samples: &Samples) -> FailureSplit {
         if outcomes.len() != samples.len() {
             return FailureSplit::empty(c.h);
         }
-        let stuck = outcomes.iter().filter(|&&s| s).count() as u64;
-        samples
-            .u
-            .par_iter()
-            .zip(outcomes.par_iter())
-            .with_min_len(2048)
-            .filter(|(_, &s)| !s)
-            .fold(Tally::default, |t, (u, _)| t.add(self.classify(c, u)))
-            .reduce(Tally::default, Tally::merge)
-            .with_stuck(stuck)
+        outcomes
+            .iter()
+            .fold(Tally::default(), |t, &o| t.add(o.into()))
             .split(c.h)
     }
 }
 
 /// `t` with its stick probability and interval from its outcomes.
-fn with_outcomes(t: Target, outcomes: &[bool]) -> Target {
-    let k = outcomes.iter().filter(|&&s| s).count() as u64;
+fn with_outcomes(t: Target, outcomes: &[Outcome]) -> Target {
+    let k = outcomes.iter().filter(|o| o.sticks()).count() as u64;
     let n = outcomes.len() as u64;
     Target {
         stick_probability: if n > 0 { k as f64 / n as f64 } else { 0.0 },
@@ -375,7 +369,7 @@ pub fn compare_targets(objective: Objective, a: &Target, b: &Target) -> Ordering
 /// evaluated on the samples at most once.
 struct Candidates {
     choices: Vec<Choice>,
-    outcomes: Vec<Option<Vec<bool>>>,
+    outcomes: Vec<Option<Vec<Outcome>>>,
 }
 
 impl Candidates {
@@ -459,7 +453,7 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
 
     // Polish the stick probability on the samples themselves, from the
     // evaluated candidate that sticks most often (the first such).
-    let count = |out: &Vec<bool>| out.iter().filter(|&&s| s).count();
+    let count = |out: &Vec<Outcome>| out.iter().filter(|o| o.sticks()).count();
     let start = cands
         .outcomes
         .iter()
@@ -711,6 +705,7 @@ pub fn outcomes_at_leans(
         .flat_map(|leans| {
             model.outcomes_leans(icm_kg_m2, angular_momentum_kg_m2_s, leans, &samples.u)
         })
+        .map(|out| out.iter().map(|o| o.sticks()).collect())
         .collect()
 }
 

@@ -50,33 +50,19 @@
 //! size and shared ([`Samples::shared`]).
 
 use std::collections::HashMap;
-use std::f64::consts::FRAC_PI_2;
 use std::sync::{Arc, Mutex};
 
 use rayon::prelude::*;
 
-use super::failure::{self, SampleClass};
+use super::failure::SampleClass;
 use super::linear::LinearWindow;
 use super::{Choice, PlanSettings};
 use crate::balance::BalanceRule;
-use crate::model::Touchdown;
+use crate::model::{Outcome, Touchdown};
 use crate::problem::Problem;
 use crate::stats::Rng;
 use crate::window::WindowSettings;
 
-/// An evaluation read against the model's domain ([`Perturbed::domain_eval`]).
-enum DomainEval {
-    /// `θ0` or `θi` is NaN: no direction to give.
-    Undefined,
-    /// `|θ0|` or `|θi|` ≥ π/2 (the lean given): a fall outside the domain.
-    Outside(f64),
-    /// Inside the domain: the margin (J) and the post-impact state.
-    Inside {
-        margin_j: f64,
-        theta_i: f64,
-        omega_i: f64,
-    },
-}
 /// Standard normal perturbations shared by every candidate (common random
 /// numbers), drawn once from the seed.
 pub struct Samples {
@@ -237,40 +223,15 @@ impl<'p> Perturbed<'p> {
         Some((td, c.theta0 + shift))
     }
 
-    /// One evaluation at `θ0` read against the model's domain
-    /// (docs/model.md §2): the one place both [`Perturbed::margin`] and
-    /// [`Perturbed::classify`] take it from, so that a verdict and its class
-    /// never disagree.
-    fn domain_eval(&self, td: &Touchdown, theta0: f64) -> DomainEval {
-        if theta0.is_nan() {
-            return DomainEval::Undefined;
-        }
-        if theta0.abs() >= FRAC_PI_2 {
-            return DomainEval::Outside(theta0);
-        }
-        let s = td.margin(theta0, None);
-        // θi = θ0 + (ω0 + ωi) Δt / 2 (eq. 3's companion, as impact.rs).
-        let theta_i = theta0
-            + (td.omega0_rad_s + s.omega_i_rad_s) * self.problem.model.impact_duration_s / 2.0;
-        if theta_i.is_nan() {
-            return DomainEval::Undefined;
-        }
-        if theta_i.abs() >= FRAC_PI_2 {
-            return DomainEval::Outside(theta_i);
-        }
-        DomainEval::Inside {
-            margin_j: s.margin_j,
-            theta_i,
-            omega_i: s.omega_i_rad_s,
-        }
-    }
-
     /// The balance margin (J) at `θ0` on the model's domain: −∞ where
-    /// `|θ0| ≥ π/2`, where the impact has no root, or where `|θi| ≥ π/2`.
+    /// `|θ0| ≥ π/2` (or NaN), where the impact has no root, or where
+    /// `|θi| ≥ π/2` ([`Touchdown::margin`], which applies the same domain).
     pub(super) fn margin(&self, td: &Touchdown, theta0: f64) -> f64 {
-        match self.domain_eval(td, theta0) {
-            DomainEval::Inside { margin_j, .. } if !margin_j.is_nan() => margin_j,
-            _ => f64::NEG_INFINITY,
+        let m = td.margin(theta0, None).margin_j;
+        if m.is_nan() {
+            f64::NEG_INFINITY
+        } else {
+            m
         }
     }
 
@@ -287,25 +248,9 @@ impl<'p> Perturbed<'p> {
     /// ([`super::failure`]): stuck exactly when [`Perturbed::sticks`] is
     /// (the same expressions), else the direction of the fall.
     pub(super) fn classify(&self, c: Choice, u: &[f64; 5]) -> SampleClass {
-        let Some((td, theta0)) = self.apply(c, u) else {
-            return SampleClass::Unclassified;
-        };
-        match self.domain_eval(&td, theta0) {
-            DomainEval::Undefined => SampleClass::Unclassified,
-            DomainEval::Outside(theta) => SampleClass::Falls {
-                fall: failure::fall_of_lean(theta),
-                outside_domain: true,
-            },
-            DomainEval::Inside { margin_j, .. } if margin_j > 0.0 => SampleClass::Stuck,
-            DomainEval::Inside { margin_j, .. } if !margin_j.is_finite() => {
-                SampleClass::Unclassified
-            }
-            DomainEval::Inside {
-                theta_i, omega_i, ..
-            } => SampleClass::Falls {
-                fall: failure::fall_direction(td.body(), self.rule, theta_i, omega_i),
-                outside_domain: false,
-            },
+        match self.apply(c, u) {
+            Some((td, theta0)) => td.outcome_full(theta0).into(),
+            None => SampleClass::Unclassified,
         }
     }
 
@@ -327,30 +272,39 @@ impl<'p> Perturbed<'p> {
 
     /// Outcomes at several leans of one body configuration `(icm, h)` on
     /// the draws `u` (any slice of the samples): each sample's perturbed
-    /// body computed once and tried at every lean (at most 64), with the
-    /// expressions of [`Perturbed::sticks`], so each vector is bit for bit
-    /// that of [`Perturbed::outcomes`] on those draws.
+    /// body computed once and tried at every lean, with the expressions of
+    /// [`Perturbed::sticks`] and [`Perturbed::classify`], so each vector is,
+    /// sample for sample, what those give from scratch (the verdict of
+    /// [`Perturbed::outcomes`], the class of [`Perturbed::classify`]).
     pub(super) fn outcomes_leans(
         &self,
         icm: f64,
         h: f64,
         leans: &[f64],
         u: &[[f64; 5]],
-    ) -> Vec<Vec<bool>> {
-        debug_assert!(leans.len() <= 64);
-        let leans = &leans[..leans.len().min(64)];
-        let bits: Vec<u64> = u
-            .par_iter()
-            .with_min_len(CHUNK)
-            .map(|u| match self.configure(icm, h, u) {
-                Some((td, shift)) => leans.iter().enumerate().fold(0u64, |m, (j, &t)| {
-                    m | (u64::from(td.balances(t + shift)) << j)
-                }),
-                None => 0,
+    ) -> Vec<Vec<Outcome>> {
+        let n = leans.len();
+        let flat: Vec<Vec<Outcome>> = u
+            .par_chunks(CHUNK)
+            .map(|chunk| {
+                let mut out = Vec::with_capacity(chunk.len() * n);
+                for u in chunk {
+                    match self.configure(icm, h, u) {
+                        Some((td, shift)) => {
+                            out.extend(leans.iter().map(|&t| td.outcome(t + shift)))
+                        }
+                        None => out.extend(std::iter::repeat_n(Outcome::Undefined, n)),
+                    }
+                }
+                out
             })
             .collect();
-        (0..leans.len())
-            .map(|j| bits.iter().map(|m| (m >> j) & 1 == 1).collect())
+        (0..n)
+            .map(|j| {
+                flat.iter()
+                    .flat_map(|chunk| chunk.iter().skip(j).step_by(n.max(1)).copied())
+                    .collect()
+            })
             .collect()
     }
 
@@ -382,13 +336,13 @@ impl<'p> Perturbed<'p> {
 
     /// Outcomes at lean `θ0` of a run of precomputed configurations (a
     /// prefix or the rest of [`Configured::per_sample`]).
-    pub(super) fn verdicts(&self, theta0: f64, per_sample: &[Shifted]) -> Vec<bool> {
+    pub(super) fn verdicts(&self, theta0: f64, per_sample: &[Shifted]) -> Vec<Outcome> {
         per_sample
             .par_iter()
             .with_min_len(CHUNK)
             .map(|s| match s {
-                Some((td, shift)) => td.balances(theta0 + shift),
-                None => false,
+                Some((td, shift)) => td.outcome(theta0 + shift),
+                None => Outcome::Undefined,
             })
             .collect()
     }
@@ -409,8 +363,18 @@ impl Configured {
 /// `a` sticks more often than `b` on the same samples, by more than three
 /// standard errors of the paired difference (McNemar).
 pub fn significantly_better(a: &[bool], b: &[bool]) -> bool {
+    better_by_pairs(a.iter().zip(b).map(|(&x, &y)| (x, y)))
+}
+
+/// [`significantly_better`] on outcomes.
+pub(super) fn outcomes_better(a: &[Outcome], b: &[Outcome]) -> bool {
+    better_by_pairs(a.iter().zip(b).map(|(x, y)| (x.sticks(), y.sticks())))
+}
+
+/// McNemar's rule over paired verdicts `(a sticks, b sticks)`.
+fn better_by_pairs(pairs: impl Iterator<Item = (bool, bool)>) -> bool {
     let (mut gain, mut loss) = (0u64, 0u64);
-    for (x, y) in a.iter().zip(b) {
+    for (x, y) in pairs {
         match (x, y) {
             (true, false) => gain += 1,
             (false, true) => loss += 1,

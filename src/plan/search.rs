@@ -26,8 +26,9 @@ use argmin::core::{CostFunction, Error as ArgminError, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use rayon::prelude::*;
 
-use super::sampling::{significantly_better, Configured, Perturbed, Samples};
+use super::sampling::{outcomes_better, Configured, Perturbed, Samples};
 use super::{Choice, Objective};
+use crate::model::Outcome;
 use crate::roots;
 use crate::window::{self, Interval};
 
@@ -70,8 +71,9 @@ pub(super) fn screen_len(n: usize) -> usize {
 }
 
 /// Samples where `a` sticks and `b` does not, and the reverse.
-fn gain_loss(a: &[bool], b: &[bool]) -> (u64, u64) {
-    a.iter().zip(b).fold((0, 0), |(g, l), (&x, &y)| {
+fn gain_loss(a: &[Outcome], b: &[Outcome]) -> (u64, u64) {
+    a.iter().zip(b).fold((0, 0), |(g, l), (x, y)| {
+        let (x, y) = (x.sticks(), y.sticks());
         (g + u64::from(x && !y), l + u64::from(!x && y))
     })
 }
@@ -182,9 +184,9 @@ impl Perturbed<'_> {
     pub(super) fn polish(
         &self,
         start: Choice,
-        start_out: Vec<bool>,
+        start_out: Vec<Outcome>,
         samples: &Samples,
-    ) -> (Choice, Vec<bool>) {
+    ) -> (Choice, Vec<Outcome>) {
         let (ilo, ihi) = self.problem.touchdown_icm_range();
         let (hlo, hhi) = self.problem.angular_momentum_range();
         let mut best = start;
@@ -242,7 +244,7 @@ impl Perturbed<'_> {
     /// The polish's move rule: `c`'s outcomes on every sample if it sticks
     /// more often than the current best (outcomes `best_out`) by more than
     /// three standard errors of the paired difference on *all* samples
-    /// ([`significantly_better`]), `None` otherwise. `c` is first screened
+    /// ([`super::significantly_better`]), `None` otherwise. `c` is first screened
     /// on the first [`screen_len`] samples: unless it gains more samples
     /// than it loses there, it is rejected without evaluating the rest (a
     /// search rule, not an approximation: the outcomes returned are every
@@ -253,10 +255,10 @@ impl Perturbed<'_> {
     pub(super) fn improves(
         &self,
         c: Choice,
-        best_out: &[bool],
+        best_out: &[Outcome],
         cfg: Option<&mut Configured>,
         samples: &Samples,
-    ) -> Option<Vec<bool>> {
+    ) -> Option<Vec<Outcome>> {
         let n = samples.len().min(best_out.len());
         let m = screen_len(n);
         let fused = |range: std::ops::Range<usize>| {
@@ -276,7 +278,7 @@ impl Perturbed<'_> {
             return None;
         }
         out.extend(fused(m..n));
-        significantly_better(&out, best_out).then_some(out)
+        outcomes_better(&out, best_out).then_some(out)
     }
 
     /// The uncut window interval containing `c.θ0` at its configuration.
