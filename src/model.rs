@@ -159,6 +159,39 @@ const FALL: MarginSample = MarginSample {
     omega_i_rad_s: f64::NAN,
 };
 
+/// A body shape at touchdown: `Icm`, `r = r(Icm)` and the balance body
+/// (its static window), which do not depend on the rotation or the take-off
+/// velocities.
+#[derive(Debug, Clone, Copy)]
+pub struct Shape {
+    /// Moment of inertia about the CM (kg m²).
+    pub icm_kg_m2: f64,
+    /// Ankle to CM distance `r(Icm)` (m, Fig. 3).
+    pub r_m: f64,
+    body: BalanceBody,
+}
+
+impl Shape {
+    /// The shape of `problem`'s gymnast at `icm_kg_m2`.
+    pub fn new(problem: &Problem, icm_kg_m2: f64) -> Self {
+        let g = &problem.gymnast;
+        let r_m = g.radius_m(icm_kg_m2);
+        let body = BalanceBody::new(
+            g.mass_kg,
+            icm_kg_m2,
+            r_m,
+            g.toe_m,
+            g.heel_m,
+            problem.model.gravity_m_s2,
+        );
+        Shape {
+            icm_kg_m2,
+            r_m,
+            body,
+        }
+    }
+}
+
 impl Touchdown {
     /// The touchdown at body configuration `icm` rotating at `omega0`
     /// (independent: `H = icm · omega0` need not be the problem's).
@@ -182,10 +215,27 @@ impl Touchdown {
         vx0_m_s: f64,
         vy0_m_s: f64,
     ) -> Self {
+        let shape = Shape::new(problem, icm_kg_m2);
+        Self::with_shape(problem, rule, &shape, omega0_rad_s, vx0_m_s, vy0_m_s)
+    }
+
+    /// [`Touchdown::with_dismount`] for a body shape computed once
+    /// ([`Shape::new`]): the same numbers, for many touchdowns of one shape.
+    pub fn with_shape(
+        problem: &Problem,
+        rule: BalanceRule,
+        shape: &Shape,
+        omega0_rad_s: f64,
+        vx0_m_s: f64,
+        vy0_m_s: f64,
+    ) -> Self {
         let g = &problem.gymnast;
-        let r_m = g.radius_m(icm_kg_m2);
+        let Shape {
+            icm_kg_m2,
+            r_m,
+            body,
+        } = *shape;
         let gravity = problem.model.gravity_m_s2;
-        let body = BalanceBody::new(g.mass_kg, icm_kg_m2, r_m, g.toe_m, g.heel_m, gravity);
         let finite = [
             omega0_rad_s,
             icm_kg_m2,

@@ -28,17 +28,30 @@ use crate::stats;
 use crate::window::{self, Interval};
 
 /// The sign change of `f` nearest `guess`: rising through it if `rising`.
+/// Each point of the growing bracket is evaluated once, and Brent's method
+/// starts from the two values already known (`roots::edge` would evaluate
+/// them again: the same numbers, so the same root).
 pub(super) fn edge_near(f: &impl Fn(f64) -> f64, guess: f64, rising: bool) -> Option<f64> {
-    let inside = |t: f64| f(t) > 0.0;
+    let tol = 1e-13;
+    let at_guess = f(guess);
+    let inside = |v: f64| v > 0.0;
     // Inside the interval lies above a rising edge.
-    let dir = if inside(guess) == rising { -1.0 } else { 1.0 };
+    let dir = if inside(at_guess) == rising {
+        -1.0
+    } else {
+        1.0
+    };
     let mut step = 0.002;
-    let mut a = guess;
+    let mut a = (guess, at_guess);
     for _ in 0..12 {
-        let b = guess + dir * step;
-        if inside(b) != inside(a) {
-            let (lo, hi) = if a < b { (a, b) } else { (b, a) };
-            return Some(roots::edge(f, lo, hi, 1e-13));
+        let x = guess + dir * step;
+        let b = (x, f(x));
+        if inside(b.1) != inside(a.1) {
+            let (lo, hi) = if a.0 < b.0 { (a, b) } else { (b, a) };
+            return Some(
+                roots::brent_from(f, lo, hi, tol)
+                    .unwrap_or_else(|| roots::bisect(|x| f(x) > 0.0, lo.0, hi.0, tol)),
+            );
         }
         a = b;
         step *= 2.0;

@@ -58,7 +58,7 @@ use super::failure::SampleClass;
 use super::linear::LinearWindow;
 use super::{Choice, PlanSettings};
 use crate::balance::BalanceRule;
-use crate::model::{Outcome, Touchdown};
+use crate::model::{Outcome, Shape, Touchdown};
 use crate::problem::Problem;
 use crate::stats::Rng;
 use crate::window::WindowSettings;
@@ -156,6 +156,9 @@ pub(super) struct Perturbed<'p> {
     /// The linear window models computed so far, by the exact bits of
     /// `(Icm, H)`: every objective's search visits the same grid.
     pub(super) linear: Mutex<LinearCache>,
+    /// The shapes at the ends of the inertia range, where the clamp of
+    /// `Icm'` puts every sample that would leave it.
+    ends: [Shape; 2],
 }
 
 /// Linear window models by the bits of `(Icm, H)`.
@@ -181,6 +184,10 @@ impl<'p> Perturbed<'p> {
             sigma: problem.uncertainty.sigmas(),
             window: settings.window,
             linear: Mutex::new(HashMap::new()),
+            ends: [
+                Shape::new(problem, problem.gymnast.inertia_min_kg_m2),
+                Shape::new(problem, problem.gymnast.inertia_max_kg_m2),
+            ],
         }
     }
 
@@ -212,7 +219,17 @@ impl<'p> Perturbed<'p> {
         if !finite.iter().all(|x| x.is_finite()) {
             return None;
         }
-        let td = Touchdown::with_dismount(self.problem, self.rule, icm, omega0, vx0, vy0);
+        // A clamped sample's shape is an end's, computed once (the same
+        // numbers as computing it again).
+        let fresh;
+        let shape = match self.ends.iter().find(|e| e.icm_kg_m2 == icm) {
+            Some(end) => end,
+            None => {
+                fresh = Shape::new(self.problem, icm);
+                &fresh
+            }
+        };
+        let td = Touchdown::with_shape(self.problem, self.rule, shape, omega0, vx0, vy0);
         Some((td, shift))
     }
 
