@@ -311,9 +311,28 @@ fn gradient(d: &impl Fn(&[f64; 5]) -> f64, u: &[f64; 5]) -> [f64; 5] {
     g
 }
 
-/// One conic subproblem: `min ‖w‖ s.t. ĝ·w ≤ rhs, |w − w_k|∞ ≤ box`, as
-/// clarabel's `min qᵀx s.t. b − A x ∈ K` with `x = [t, w₀..w₄]`.
+/// One conic subproblem: `min ‖w‖ s.t. ĝ·w ≤ rhs, |w − w_k|∞ ≤ box`: in
+/// closed form when the box does not bind, else by clarabel as
+/// `min qᵀx s.t. b − A x ∈ K` with `x = [t, w₀..w₄]`.
 fn socp_step(wk: &[f64; 5], g: &[f64; 5], rhs: f64, half_box: f64) -> Result<[f64; 5], String> {
+    // Without the box the program's optimum is the half-space's point
+    // nearest the origin: 0 if it is feasible, else `rhs ĝ / |ĝ|²`. Inside
+    // the box it is the optimum with the box too (the box only removes
+    // points), so the interior-point solve is needed only when the trust
+    // region binds.
+    let gg: f64 = g.iter().map(|x| x * x).sum();
+    let nearest = if rhs >= 0.0 {
+        [0.0; 5]
+    } else {
+        g.map(|x| x * (rhs / gg))
+    };
+    let in_box = nearest
+        .iter()
+        .zip(wk)
+        .all(|(w, c)| w.is_finite() && (w - c).abs() <= half_box);
+    if in_box {
+        return Ok(nearest);
+    }
     let n = 6;
     // Rows: 1 linear inequality, 10 box inequalities, then the 6-dim SOC.
     let mut rows: Vec<[f64; 6]> = Vec::with_capacity(17);
