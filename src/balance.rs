@@ -222,9 +222,14 @@ impl BalanceBody {
     /// for `paper`, *stop* and *pass* (the inequalities of
     /// [`BalanceBody::margin`], same expressions, so the same bits).
     pub fn slacks(&self, rule: BalanceRule, theta_i: f64, omega_i: f64) -> Slacks {
+        self.slacks_with_cos(rule, theta_i, omega_i, theta_i.cos())
+    }
+
+    /// [`BalanceBody::slacks`] with `cos θi` given (the early verdicts of
+    /// `model::Touchdown` have it from the impact solve).
+    pub fn slacks_with_cos(&self, rule: BalanceRule, theta_i: f64, omega_i: f64, c: f64) -> Slacks {
         let k = self.kinetic(omega_i);
         let (a, b) = (self.a, self.b);
-        let c = theta_i.cos();
         let vt = self.v_toe_with_cos(theta_i, c);
         let vh = self.v_heel_with_cos(theta_i, c);
         match rule {

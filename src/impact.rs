@@ -84,7 +84,75 @@ struct Trial {
     slope: f64,
 }
 
-fn trial(input: &ImpactInput, omega_i: f64) -> Trial {
+/// The small turn (rad) up to which [`Frame::sin_cos`] turns `φ`'s sine
+/// and cosine instead of computing them anew: the series of [`small_turn`]
+/// are exact to rounding up to here.
+const SMALL_TURN: f64 = 0.5;
+
+/// `sin δ` and `cos δ − 1` for `|δ| ≤ SMALL_TURN`, by their Taylor series
+/// (Horner in `δ²`, coefficients ±1/n!). The first terms left out,
+/// `δ¹⁷/17!` and `δ¹⁸/18!`, are below 5e-20 relative at `|δ| = 0.5`: under
+/// rounding.
+fn small_turn(d: f64) -> (f64, f64) {
+    let d2 = d * d;
+    let sin_series = -1.0 / 6.0
+        + d2 * (1.0 / 120.0
+            + d2 * (-1.0 / 5040.0
+                + d2 * (1.0 / 362_880.0
+                    + d2 * (-1.0 / 39_916_800.0
+                        + d2 * (1.0 / 6_227_020_800.0 + d2 * (-1.0 / 1_307_674_368_000.0))))));
+    let cos_series = -0.5
+        + d2 * (1.0 / 24.0
+            + d2 * (-1.0 / 720.0
+                + d2 * (1.0 / 40_320.0
+                    + d2 * (-1.0 / 3_628_800.0
+                        + d2 * (1.0 / 479_001_600.0
+                            + d2 * (-1.0 / 87_178_291_200.0 + d2 / 20_922_789_888_000.0))))));
+    (d + d * d2 * sin_series, d2 * cos_series)
+}
+
+/// The reference angle of one impact, `φ = θ0 + ω0 Δt / 4` (`θavg` at
+/// `ωi = 0`, where the rigid-body estimate freezes it), with its sine and
+/// cosine: every angle a trial needs is `φ` plus a small turn
+/// (`θavg = φ + ωi Δt/4`, `θi = φ + (ω0 + 2ωi) Δt/4`), so one `sin_cos`
+/// per solve serves all its trials (docs/model.md §2.4).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Frame {
+    sin: f64,
+    cos: f64,
+}
+
+impl Frame {
+    pub(crate) fn new(input: &ImpactInput) -> Frame {
+        let phi = input.theta0_rad + input.omega0_rad_s * input.impact_duration_s / 4.0;
+        let (sin, cos) = phi.sin_cos();
+        Frame { sin, cos }
+    }
+
+    /// `sin` and `cos` of `angle = φ + turn`: by the angle-addition formulas
+    /// from `φ`'s when `|turn| ≤ SMALL_TURN` (within a few units in the last
+    /// place of the direct values), directly otherwise.
+    fn sin_cos(&self, turn: f64, angle: f64) -> (f64, f64) {
+        if turn.abs() <= SMALL_TURN {
+            let (s, cm1) = small_turn(turn);
+            (
+                self.sin + (self.sin * cm1 + self.cos * s),
+                self.cos + (self.cos * cm1 - self.sin * s),
+            )
+        } else {
+            angle.sin_cos()
+        }
+    }
+
+    /// `cos θi` at the impact root `omega_i` of `input` (whose frame this
+    /// is), as [`Frame::sin_cos`] gives it.
+    pub(crate) fn cos_theta_i(&self, input: &ImpactInput, omega_i: f64) -> f64 {
+        let turn = (input.omega0_rad_s + 2.0 * omega_i) * input.impact_duration_s / 4.0;
+        self.sin_cos(turn, theta_i(input, omega_i)).1
+    }
+}
+
+fn trial(input: &ImpactInput, frame: &Frame, omega_i: f64) -> Trial {
     let ImpactInput {
         mass_kg: m,
         icm_kg_m2: icm,
@@ -98,8 +166,8 @@ fn trial(input: &ImpactInput, omega_i: f64) -> Trial {
     } = *input;
     let theta_i = th0 + (w0 + omega_i) * dt / 2.0;
     let theta_avg = th0 + (w0 + omega_i) * dt / 4.0;
-    let (si, ci) = theta_i.sin_cos();
-    let (sa, ca) = theta_avg.sin_cos();
+    let (si, ci) = frame.sin_cos((w0 + 2.0 * omega_i) * dt / 4.0, theta_i);
+    let (sa, ca) = frame.sin_cos(omega_i * dt / 4.0, theta_avg);
     // Feet stop (docs/model.md).
     let vx_i = -omega_i * r * ci;
     let vy_i = -omega_i * r * si;
@@ -129,15 +197,15 @@ fn trial(input: &ImpactInput, omega_i: f64) -> Trial {
 /// The eq. 3 residual `f(ωi) = Icm (ωi − ω0) − r (Jx cos θavg + Jy sin θavg)`
 /// after eqs. 1–2 and the feet-stop conditions are substituted (N m s).
 pub fn residual(input: &ImpactInput, omega_i_rad_s: f64) -> f64 {
-    trial(input, omega_i_rad_s).residual
+    trial(input, &Frame::new(input), omega_i_rad_s).residual
 }
 
 /// The rigid-body estimate of `ωi`: eq. 3 with the angles frozen where the
 /// impact would leave them if `ωi` were 0 (`θavg ≈ θ0 + ω0 Δt/4`,
 /// `θi ≈ θ0 + ω0 Δt/2`), which makes it linear in `ωi`:
 /// `ωi ≈ (Icm ω0 − m r vx0 cos θavg + m r (g Δt − vy0) sin θavg) / (Icm + m r² cos(θi − θavg))`.
-fn estimate(input: &ImpactInput) -> f64 {
-    estimate_with(input, quarter_turn_cos(input))
+fn estimate(input: &ImpactInput, frame: &Frame) -> f64 {
+    estimate_with(input, frame, quarter_turn_cos(input))
 }
 
 /// `cos(ω0 Δt / 4)`, the one factor of [`estimate`] that does not depend on
@@ -148,7 +216,7 @@ pub fn quarter_turn_cos(input: &ImpactInput) -> f64 {
 }
 
 /// [`estimate`] with `cos(ω0 Δt / 4)` given ([`quarter_turn_cos`]).
-fn estimate_with(input: &ImpactInput, quarter_turn_cos: f64) -> f64 {
+fn estimate_with(input: &ImpactInput, frame: &Frame, quarter_turn_cos: f64) -> f64 {
     let ImpactInput {
         mass_kg: m,
         icm_kg_m2: icm,
@@ -157,10 +225,10 @@ fn estimate_with(input: &ImpactInput, quarter_turn_cos: f64) -> f64 {
         impact_duration_s: dt,
         vx0_m_s: vx0,
         vy0_m_s: vy0,
-        theta0_rad: th0,
         omega0_rad_s: w0,
+        ..
     } = *input;
-    let (sa, ca) = (th0 + w0 * dt / 4.0).sin_cos();
+    let (sa, ca) = (frame.sin, frame.cos);
     (icm * w0 - m * r * vx0 * ca + m * r * (g * dt - vy0) * sa)
         / (icm + m * r * r * quarter_turn_cos)
 }
@@ -177,23 +245,29 @@ const MAX_BRACKET_HALF_WIDTH: f64 = 20.0;
 /// ±20 rad/s of the rigid-body estimate, which does not happen for the inputs
 /// a validated problem allows (tested with proptest).
 pub fn solve(input: &ImpactInput) -> Option<Impact> {
-    solve_from(input, estimate(input))
+    solve_from(input, estimate(input, &Frame::new(input)))
 }
 
 /// [`solve`] starting the iteration from `guess` (for instance the root at a
 /// neighbouring `θ0`); the bracket is still grown around it, so a poor guess
 /// costs iterations, not correctness.
 pub fn solve_from(input: &ImpactInput, guess: f64) -> Option<Impact> {
-    let omega_i = root_from(input, Some(guess), quarter_turn_cos(input))?;
-    Some(finish(trial(input, omega_i), omega_i))
+    let frame = Frame::new(input);
+    let omega_i = root_from(input, &frame, Some(guess), quarter_turn_cos(input))?;
+    Some(finish(trial(input, &frame, omega_i), omega_i))
 }
 
 /// From `guess` if given and it leads to a root, else from the estimate
 /// (whose `cos(ω0 Δt / 4)` is `quarter_turn_cos`).
-fn root_from(input: &ImpactInput, guess: Option<f64>, quarter_turn_cos: f64) -> Option<f64> {
+fn root_from(
+    input: &ImpactInput,
+    frame: &Frame,
+    guess: Option<f64>,
+    quarter_turn_cos: f64,
+) -> Option<f64> {
     guess
-        .and_then(|g| root(input, g))
-        .or_else(|| root(input, estimate_with(input, quarter_turn_cos)))
+        .and_then(|g| root(input, frame, g))
+        .or_else(|| root(input, frame, estimate_with(input, frame, quarter_turn_cos)))
 }
 
 /// Only `(ωi, θi)`, skipping the impulses: the window search's hot path.
@@ -209,7 +283,7 @@ pub fn post_impact_state_with(
     guess: Option<f64>,
     quarter_turn_cos: f64,
 ) -> Option<(f64, f64)> {
-    let w = root_from(input, guess, quarter_turn_cos)?;
+    let w = root_from(input, &Frame::new(input), guess, quarter_turn_cos)?;
     Some((w, theta_i(input, w)))
 }
 
@@ -226,8 +300,8 @@ const NEWTON_TOL: f64 = 1e-12;
 const NEWTON_LAST_STEP: f64 = 1e-6;
 
 /// The physical root `ωi`.
-fn root(input: &ImpactInput, guess: f64) -> Option<f64> {
-    match newton(input, guess, |_: &Trial, _, _, _, _| {
+fn root(input: &ImpactInput, frame: &Frame, guess: f64) -> Option<f64> {
+    match newton(input, frame, guess, |_: &Trial, _, _, _, _| {
         None::<std::convert::Infallible>
     }) {
         Ok(never) => match never {},
@@ -243,6 +317,7 @@ fn root(input: &ImpactInput, guess: f64) -> Option<f64> {
 /// `early` only reads.
 fn newton<R>(
     input: &ImpactInput,
+    frame: &Frame,
     guess: f64,
     mut early: impl FnMut(&Trial, f64, f64, f64, u32) -> Option<R>,
 ) -> Result<R, Option<f64>> {
@@ -251,7 +326,7 @@ fn newton<R>(
     // Plain Newton first: the residual is smooth with slope ≈ Icm + m r² > 0
     // near the physical root, so this nearly always converges in 2–4 steps.
     while iterations < 8 {
-        let t = trial(input, w);
+        let t = trial(input, frame, w);
         iterations += 1;
         if t.residual == 0.0 {
             return Err(Some(w));
@@ -272,7 +347,7 @@ fn newton<R>(
             return Ok(r);
         }
     }
-    Err(bracketed(input, guess))
+    Err(bracketed(input, frame, guess))
 }
 
 /// Largest Kantorovich number `h = |f''|max · |step| / f'` at which a cold
@@ -361,15 +436,16 @@ fn newton_error_bound(
 /// the full solve would return lies within `bound` (rad/s) of the iterate
 /// `next` ([`newton_error_bound`]); `Ok` with its answer, or `Err` with the
 /// root of [`post_impact_state_with`] without a guess, bit for bit.
-pub fn cold_root_or<R>(
+pub(crate) fn cold_root_or<R>(
     input: &ImpactInput,
     quarter_turn_cos: f64,
-    mut decide: impl FnMut(f64, f64) -> Option<R>,
+    mut decide: impl FnMut(&Frame, f64, f64) -> Option<R>,
 ) -> Result<R, Option<f64>> {
-    let guess = estimate_with(input, quarter_turn_cos);
-    newton(input, guess, |t, from, step, next, iterations| {
+    let frame = Frame::new(input);
+    let guess = estimate_with(input, &frame, quarter_turn_cos);
+    newton(input, &frame, guess, |t, from, step, next, iterations| {
         let bound = newton_error_bound(input, t, from, step, iterations, guess)?;
-        decide(next, bound)
+        decide(&frame, next, bound)
     })
 }
 
@@ -380,8 +456,8 @@ pub fn theta_i(input: &ImpactInput, omega_i_rad_s: f64) -> f64 {
 
 /// Safeguarded Newton inside a bracket grown from `guess`: the fallback when
 /// plain Newton wanders.
-fn bracketed(input: &ImpactInput, guess: f64) -> Option<f64> {
-    let f = |w: f64| trial(input, w).residual;
+fn bracketed(input: &ImpactInput, frame: &Frame, guess: f64) -> Option<f64> {
+    let f = |w: f64| trial(input, frame, w).residual;
     let mut half = 0.5;
     let (mut lo, mut hi);
     loop {
@@ -397,7 +473,7 @@ fn bracketed(input: &ImpactInput, guess: f64) -> Option<f64> {
     }
     let mut w = 0.5 * (lo + hi);
     for _ in 0..200 {
-        let t = trial(input, w);
+        let t = trial(input, frame, w);
         if t.residual == 0.0 {
             return Some(w);
         }
@@ -464,7 +540,8 @@ mod tests {
             let h = 1e-6;
             let fd = (residual(&input, w + h) - residual(&input, w - h)) / (2.0 * h);
             // Central difference error is O(h²·f''') ≈ 1e-9 here; 1e-6 relative is ample.
-            approx::assert_relative_eq!(trial(&input, w).slope, fd, max_relative = 1e-6);
+            let slope = trial(&input, &Frame::new(&input), w).slope;
+            approx::assert_relative_eq!(slope, fd, max_relative = 1e-6);
         }
     }
 }

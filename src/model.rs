@@ -454,7 +454,7 @@ impl Touchdown {
     ) -> Result<R, Option<f64>> {
         let half_dt = input.impact_duration_s / 2.0;
         let b = &self.body;
-        let decide = |omega_i: f64, d: f64| -> Option<R> {
+        let decide = |frame: &impact::Frame, omega_i: f64, d: f64| -> Option<R> {
             if omega_i.abs() <= d {
                 return None;
             }
@@ -462,7 +462,10 @@ impl Touchdown {
             if theta_i.abs() + d * half_dt + 1e-12 >= FRAC_PI_2 {
                 return None;
             }
-            let s = b.slacks(self.rule, theta_i, omega_i);
+            // cos θi turned from the solve's frame: within a few units in
+            // the last place of θi.cos(), far inside the rounding allowance.
+            let cos_theta_i = frame.cos_theta_i(input, omega_i);
+            let s = b.slacks_with_cos(self.rule, theta_i, omega_i, cos_theta_i);
             let m = s.margin();
             if !m.is_finite() {
                 return None;

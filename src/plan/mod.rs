@@ -497,12 +497,16 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
         if ks.is_empty() {
             continue;
         }
-        let with_stick = |k: usize| {
-            figures[k].clone().map(|t| match &cands.outcomes[k] {
-                Some(out) => with_outcomes(t, out),
-                None => t,
+        // Every candidate's figures with its stick probability where
+        // evaluated, once per objective (evaluations below add to them).
+        let scored: Vec<Option<Target>> = (0..figures.len())
+            .map(|k| {
+                figures[k].clone().map(|t| match &cands.outcomes[k] {
+                    Some(out) => with_outcomes(t, out),
+                    None => t,
+                })
             })
-        };
+            .collect();
         let eligible = |k: &usize| {
             figures[*k].is_some()
                 && (*o != Objective::StickProbability || cands.outcomes[*k].is_some())
@@ -514,9 +518,10 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
             .filter(eligible)
             .fold(None::<usize>, |best, k| match best {
                 Some(b)
-                    if with_stick(k)
-                        .zip(with_stick(b))
-                        .is_none_or(|(t, u)| compare_targets(*o, &t, &u) != Ordering::Less) =>
+                    if scored[k]
+                        .as_ref()
+                        .zip(scored[b].as_ref())
+                        .is_none_or(|(t, u)| compare_targets(*o, t, u) != Ordering::Less) =>
                 {
                     Some(b)
                 }
