@@ -145,8 +145,9 @@ impl BalanceBody {
     /// of the ankle, under gravity `g` (m/s²).
     pub fn new(mass_kg: f64, icm_kg_m2: f64, r_m: f64, toe_m: f64, heel_m: f64, g: f64) -> Self {
         // Static window (paper, after eq. 3; docs/model.md §3.2).
-        let a = -(toe_m / r_m).asin();
-        let b = (heel_m / r_m).asin();
+        let (xa, xb) = (toe_m / r_m, heel_m / r_m);
+        let a = -xa.asin();
+        let b = xb.asin();
         BalanceBody {
             ia_kg_m2: icm_kg_m2 + mass_kg * r_m * r_m,
             weight_n: mass_kg * g,
@@ -155,8 +156,10 @@ impl BalanceBody {
             heel_m,
             a,
             b,
-            cos_a: a.cos(),
-            cos_b: b.cos(),
+            // cos(asin x) = √(1 − x²), without a cosine (NaN for x > 1,
+            // as the asin).
+            cos_a: ((1.0 - xa) * (1.0 + xa)).sqrt(),
+            cos_b: ((1.0 - xb) * (1.0 + xb)).sqrt(),
         }
     }
 

@@ -211,8 +211,16 @@ fn estimate(input: &ImpactInput, frame: &Frame) -> f64 {
 /// `cos(ω0 Δt / 4)`, the one factor of [`estimate`] that does not depend on
 /// `θ0`: a touchdown computes it once for all its leans
 /// ([`post_impact_state_with`]), the same expression, so the same bits.
+///
+/// Below half a radian by the series of [`small_turn`] (exact to rounding),
+/// else directly: it only scales the estimate, the start of the solve.
 pub fn quarter_turn_cos(input: &ImpactInput) -> f64 {
-    (input.omega0_rad_s * input.impact_duration_s / 4.0).cos()
+    let turn = input.omega0_rad_s * input.impact_duration_s / 4.0;
+    if turn.abs() <= SMALL_TURN {
+        1.0 + small_turn(turn).1
+    } else {
+        turn.cos()
+    }
 }
 
 /// [`estimate`] with `cos(ω0 Δt / 4)` given ([`quarter_turn_cos`]).
