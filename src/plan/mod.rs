@@ -425,23 +425,31 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
 
     // Each single objective's candidates by the linear model: its optimum
     // and, for the robust radius, the next grid points.
-    let mut own: Vec<(Objective, Vec<usize>)> = Objective::ALL
-        .iter()
-        .map(|&o| {
-            let extra = if o == Objective::RobustRadius {
-                ROBUST_EXTRA
-            } else {
-                0
-            };
-            let ks = model
-                .optimise(o, extra)
-                .into_iter()
-                .map(|c| cands.add(c))
-                .collect();
-            (o, ks)
-        })
+    // The objectives are searched side by side (each search is sequential
+    // past its grid, and the grid's linear models are shared: computed
+    // first), then listed in their fixed order.
+    model.linear_grid();
+    let (optima, baseline) = rayon::join(
+        || {
+            Objective::ALL
+                .par_iter()
+                .map(|&o| {
+                    let extra = if o == Objective::RobustRadius {
+                        ROBUST_EXTRA
+                    } else {
+                        0
+                    };
+                    (o, model.optimise(o, extra))
+                })
+                .collect::<Vec<_>>()
+        },
+        || baseline_choice(&model),
+    );
+    let mut own: Vec<(Objective, Vec<usize>)> = optima
+        .into_iter()
+        .map(|(o, cs)| (o, cs.into_iter().map(|c| cands.add(c)).collect()))
         .collect();
-    let baseline = baseline_choice(&model).map(|c| cands.add(c));
+    let baseline = baseline.map(|c| cands.add(c));
 
     // Evaluated on the samples: every objective's optimum and the baseline.
     let firsts: Vec<usize> = own
@@ -463,9 +471,25 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
             Some((_, m)) if m >= n => best,
             _ => Some((k, n)),
         });
-    if let Some((j, _)) = start {
-        let out = cands.outcomes[j].clone().unwrap_or_default();
-        let (c, out) = model.polish(cands.choices[j], out, &samples);
+    // The polish runs beside the figures of the candidates so far (every
+    // candidate's figures are computed once; stick probability where
+    // evaluated), then the polished point's are added.
+    let (polished, mut figures) = rayon::join(
+        || {
+            start.map(|(j, _)| {
+                let out = cands.outcomes[j].clone().unwrap_or_default();
+                model.polish(cands.choices[j], out, &samples)
+            })
+        },
+        || {
+            cands
+                .choices
+                .par_iter()
+                .map(|&c| model.target(c, settings.seed))
+                .collect::<Vec<Option<Target>>>()
+        },
+    );
+    if let Some((c, out)) = polished {
         let k = cands.add(c);
         cands.outcomes[k] = Some(out);
         if let Some((_, ks)) = own
@@ -475,13 +499,9 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
             ks.insert(0, k);
         }
     }
-
-    // Every candidate's figures, once (stick probability where evaluated).
-    let figures: Vec<Option<Target>> = cands
-        .choices
-        .par_iter()
-        .map(|&c| model.target(c, settings.seed))
-        .collect();
+    for k in figures.len()..cands.choices.len() {
+        figures.push(model.target(cands.choices[k], settings.seed));
+    }
 
     // Each objective's target: the best candidate by it on the real figures,
     // its own first on a tie. A chosen candidate not yet evaluated is

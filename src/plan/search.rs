@@ -82,18 +82,37 @@ fn gain_loss(a: &[Outcome], b: &[Outcome]) -> (u64, u64) {
 pub(super) const GRID: usize = 17;
 
 impl Perturbed<'_> {
+    /// The coarse grid over `(Icm, H)` every objective's search starts
+    /// from: its `Icm` values, its `H` values, and the points.
+    fn grid(&self) -> (Vec<f64>, Vec<f64>, Vec<(f64, f64)>) {
+        let (ilo, ihi) = self.problem.touchdown_icm_range();
+        let (hlo, hhi) = self.problem.angular_momentum_range();
+        let icms = window::linspace(ilo, ihi, if ihi > ilo { GRID } else { 1 });
+        let hs = window::linspace(hlo, hhi, if hhi > hlo { GRID.div_ceil(2) } else { 1 });
+        let grid = hs
+            .iter()
+            .flat_map(|&h| icms.iter().map(move |&i| (i, h)))
+            .collect();
+        (icms, hs, grid)
+    }
+
+    /// The linear models of every grid point, computed in parallel into
+    /// the cache, so that the objectives' searches, run side by side, find
+    /// them there instead of computing them each.
+    pub(super) fn linear_grid(&self) {
+        let (_, _, grid) = self.grid();
+        grid.par_iter().for_each(|&(i, h)| {
+            self.linear_windows_cached(i, h);
+        });
+    }
+
     /// The optimum of `objective` over the body configurations the problem
     /// allows, by the linear model, followed by the best other grid points
     /// (up to `extra`, best first) for re-scoring on the real figures.
     pub(super) fn optimise(&self, objective: Objective, extra: usize) -> Vec<Choice> {
         let (ilo, ihi) = self.problem.touchdown_icm_range();
         let (hlo, hhi) = self.problem.angular_momentum_range();
-        let icms = window::linspace(ilo, ihi, if ihi > ilo { GRID } else { 1 });
-        let hs = window::linspace(hlo, hhi, if hhi > hlo { GRID.div_ceil(2) } else { 1 });
-        let grid: Vec<(f64, f64)> = hs
-            .iter()
-            .flat_map(|&h| icms.iter().map(move |&i| (i, h)))
-            .collect();
+        let (icms, hs, grid) = self.grid();
         let values: Vec<Option<(f64, f64)>> = grid
             .par_iter()
             .map(|&(i, h)| self.best_at(objective, i, h))
