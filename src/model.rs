@@ -169,6 +169,9 @@ pub struct Shape {
     /// Ankle to CM distance `r(Icm)` (m, Fig. 3).
     pub r_m: f64,
     body: BalanceBody,
+    /// `Icm`, `r`, the balance body's `Ia` and static window, and the
+    /// problem's mass, gravity and impact duration are all finite.
+    finite: bool,
 }
 
 impl Shape {
@@ -184,10 +187,23 @@ impl Shape {
             g.heel_m,
             problem.model.gravity_m_s2,
         );
+        let finite = [
+            icm_kg_m2,
+            r_m,
+            g.mass_kg,
+            problem.model.gravity_m_s2,
+            problem.model.impact_duration_s,
+            body.ia_kg_m2,
+            body.theta_f_min(),
+            body.theta_f_max(),
+        ]
+        .iter()
+        .all(|x| x.is_finite());
         Shape {
             icm_kg_m2,
             r_m,
             body,
+            finite,
         }
     }
 }
@@ -234,23 +250,11 @@ impl Touchdown {
             icm_kg_m2,
             r_m,
             body,
+            finite: shape_finite,
         } = *shape;
         let gravity = problem.model.gravity_m_s2;
-        let finite = [
-            omega0_rad_s,
-            icm_kg_m2,
-            r_m,
-            g.mass_kg,
-            gravity,
-            problem.model.impact_duration_s,
-            vx0_m_s,
-            vy0_m_s,
-            body.ia_kg_m2,
-            body.theta_f_min(),
-            body.theta_f_max(),
-        ]
-        .iter()
-        .all(|x| x.is_finite());
+        let finite =
+            shape_finite && omega0_rad_s.is_finite() && vx0_m_s.is_finite() && vy0_m_s.is_finite();
         let impact = ImpactInput {
             mass_kg: g.mass_kg,
             icm_kg_m2,
