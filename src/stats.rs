@@ -107,11 +107,67 @@ pub fn both_nonnegative(a: f64, u: &[f64], b: f64, v: &[f64]) -> f64 {
         );
     }
     cuts.sort_by(f64::total_cmp);
-    let total: f64 = cuts.windows(2).map(|p| simpson(&f, p[0], p[1], 200)).sum();
+    let total: f64 = cuts.windows(2).map(|p| gauss(&f, p[0], p[1])).sum();
     total.clamp(0.0, 1.0)
 }
 
+/// Gauss–Legendre points per piece of [`both_nonnegative`]'s integral. Each
+/// piece is at most 17 standard deviations wide and the conditional factor's
+/// step has a piece of its own, so the integrand is smooth on the scale of
+/// the piece; 32 points (exact for degree 63) agree with a 20000-panel
+/// Simpson rule to within that rule's own rounding (5e-14) on the test
+/// cases (`gauss_matches_fine_simpson`); the 200-panel Simpson rule used
+/// before erred by up to about 1e-8.
+const GAUSS_POINTS: usize = 32;
+
+/// The `n`-point Gauss–Legendre nodes and weights on `[−1, 1]`: each node by
+/// Newton's method on the Legendre polynomial `P_n` (three-term recurrence)
+/// from the Chebyshev-like guess `cos(π (k − ¼) / (n + ½))`, weight
+/// `2 / ((1 − x²) P_n'(x)²)` (Numerical Recipes, `gauleg`).
+fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
+    let mut x = vec![0.0; n];
+    let mut w = vec![0.0; n];
+    let m = n.div_ceil(2);
+    for k in 0..m {
+        let mut z = (std::f64::consts::PI * (k as f64 + 0.75) / (n as f64 + 0.5)).cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            let (mut p1, mut p2) = (1.0, 0.0);
+            for j in 0..n {
+                let p3 = p2;
+                p2 = p1;
+                p1 = ((2 * j + 1) as f64 * z * p2 - j as f64 * p3) / (j + 1) as f64;
+            }
+            // P_n(z) = p1, P_{n−1}(z) = p2.
+            dp = n as f64 * (z * p1 - p2) / (z * z - 1.0);
+            let dz = p1 / dp;
+            z -= dz;
+            if dz.abs() < 1e-16 {
+                break;
+            }
+        }
+        x[k] = -z;
+        x[n - 1 - k] = z;
+        w[k] = 2.0 / ((1.0 - z * z) * dp * dp);
+        w[n - 1 - k] = w[k];
+    }
+    (x, w)
+}
+
+/// `∫ f` over `[lo, hi]` by the [`GAUSS_POINTS`]-point Gauss–Legendre rule.
+fn gauss(f: &impl Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
+    static RULE: std::sync::OnceLock<(Vec<f64>, Vec<f64>)> = std::sync::OnceLock::new();
+    let (x, w) = RULE.get_or_init(|| gauss_legendre(GAUSS_POINTS));
+    let (c, h) = (0.5 * (hi + lo), 0.5 * (hi - lo));
+    h * x
+        .iter()
+        .zip(w)
+        .map(|(xi, wi)| wi * f(c + h * xi))
+        .sum::<f64>()
+}
+
 /// Composite Simpson's rule with `n` (even) panels.
+#[cfg(test)]
 fn simpson(f: &impl Fn(f64) -> f64, lo: f64, hi: f64, n: usize) -> f64 {
     let h = (hi - lo) / n as f64;
     let mut sum = f(lo) + f(hi);
@@ -147,11 +203,74 @@ mod tests {
         approx::assert_abs_diff_eq!(normal_cdf(-1.0), 0.158_655_253_931_457_07, epsilon = 1e-15);
     }
 
+    /// The Gauss–Legendre rule: exact on polynomials up to degree 63
+    /// (checked on t^62 over [0, 1], whose integral is 1/63, to 1e-15), and
+    /// [`both_nonnegative`]'s pieces integrated by it agree with a
+    /// 20000-panel Simpson rule over correlations from −1 + 1e-8 to 1 − 1e-8
+    /// and limits ±6 σ, to 5e-14: the reference's truncation error is below
+    /// 1e-15 at that step, but its 20000-term sums carry rounding of order
+    /// 1e-14 (seen: 1.8e-14 at the largest probabilities).
+    #[test]
+    fn gauss_matches_fine_simpson() {
+        let (x, w) = gauss_legendre(GAUSS_POINTS);
+        approx::assert_abs_diff_eq!(w.iter().sum::<f64>(), 2.0, epsilon = 1e-14);
+        let poly = gauss(&|t: f64| t.powi(62), 0.0, 1.0);
+        approx::assert_relative_eq!(poly, 1.0 / 63.0, max_relative = 1e-13);
+        assert!(x.windows(2).all(|p| p[0] < p[1]), "nodes in order");
+        let mut cases = 0;
+        for rho in [
+            -1.0 + 1e-8,
+            -0.999,
+            -0.9,
+            -0.5,
+            0.0,
+            0.3,
+            0.8,
+            0.99,
+            1.0 - 1e-8f64,
+        ] {
+            for (ha, hb) in [
+                (0.0, 0.0),
+                (1.5, -0.7),
+                (-2.0, 3.0),
+                (6.0, 6.0),
+                (-6.0, 0.5),
+            ] {
+                let rest: f64 = (1.0 - rho * rho).sqrt();
+                let u = [1.0, 0.0];
+                let v = [rho, rest];
+                let p = both_nonnegative(ha, &u, hb, &v);
+                // The same integral, same pieces, by Simpson on 20000 panels.
+                let f = |t: f64| normal_pdf(t) * normal_cdf((hb + rho * t) / rest);
+                let (lo, hi) = ((-ha).max(-8.5), 8.5);
+                let mut cuts = vec![lo, hi];
+                let centre = -hb / rho;
+                let wdt = 8.0 * rest / rho.abs();
+                if rho != 0.0 {
+                    cuts.extend(
+                        [centre - wdt, centre + wdt]
+                            .into_iter()
+                            .filter(|c| *c > lo && *c < hi),
+                    );
+                }
+                cuts.sort_by(f64::total_cmp);
+                let fine: f64 = cuts
+                    .windows(2)
+                    .map(|q| simpson(&f, q[0], q[1], 20_000))
+                    .sum();
+                approx::assert_abs_diff_eq!(p, fine.clamp(0.0, 1.0), epsilon = 5e-14);
+                cases += 1;
+            }
+        }
+        assert_eq!(cases, 45);
+    }
+
     #[test]
     fn both_nonnegative_matches_independent_and_opposite_cases() {
-        // Independent: the product of the two marginals (Simpson error ~1e-8).
+        // Independent: the product of the two marginals (Gauss–Legendre
+        // pieces: to rounding).
         let p = both_nonnegative(0.5, &[1.0, 0.0], -0.3, &[0.0, 2.0]);
-        approx::assert_abs_diff_eq!(p, normal_cdf(0.5) * normal_cdf(-0.15), epsilon = 2e-8);
+        approx::assert_abs_diff_eq!(p, normal_cdf(0.5) * normal_cdf(-0.15), epsilon = 1e-14);
         // Opposite: X = 1 + z, Y = 1 − z: P(−1 ≤ z ≤ 1) = 2Φ(1) − 1.
         let p = both_nonnegative(1.0, &[1.0], 1.0, &[-1.0]);
         approx::assert_abs_diff_eq!(p, 2.0 * normal_cdf(1.0) - 1.0, epsilon = 1e-12);
