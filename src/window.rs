@@ -535,8 +535,9 @@ struct TrackedEdge {
     history: Vec<(f64, f64)>,
     /// `∂M/∂θ0` there at the same `ω0` (J/rad; NaN if unknown).
     slopes: Vec<(f64, f64)>,
-    /// The impact root at the last evaluation near it.
-    guess: f64,
+    /// The impact root `ωi` at its last positions `(ω0, ωi)`, oldest first:
+    /// extrapolated, the warm start of its first evaluation.
+    roots: Vec<(f64, f64)>,
 }
 
 impl TrackedEdge {
@@ -561,6 +562,17 @@ impl TrackedEdge {
         push_last(&mut self.history, (w0, theta), 3);
         if slope.is_finite() {
             push_last(&mut self.slopes, (w0, slope), 2);
+        }
+    }
+
+    /// The impact root's guess at its predicted position at `w0`: the
+    /// extrapolated root, else the last one (NaN if none).
+    fn root_guess(&self, w0: f64) -> f64 {
+        let guess = extrapolate(&self.roots, w0);
+        if guess.is_finite() {
+            guess
+        } else {
+            self.roots.last().map_or(f64::NAN, |p| p.1)
         }
     }
 }
@@ -600,11 +612,21 @@ struct Tracker {
     values: Vec<f64>,
     at: Vec<f64>,
     guesses: Vec<f64>,
-    /// `|ω0 − at_j|` at the `ω0` being continued to (0 once refreshed).
-    since: Vec<f64>,
+    /// The drift `∂ωi/∂ω0` of each grid point's impact root between its last
+    /// two evaluations (NaN if unknown), and the `ω0` of `guesses`: a warm
+    /// start is the root moved by its drift.
+    drifts: Vec<f64>,
+    guessed_at: Vec<f64>,
     /// Sampled local maxima: grid index, maximum found on each side, and the
-    /// `ω0` each was found at.
+    /// `ω0` each was found at; and which grid points they are.
     candidates: Vec<(usize, [f64; 2], [f64; 2])>,
+    is_candidate: Vec<bool>,
+    /// The reach of each grid point's sign certificate, `|M_j| / L`, and of
+    /// the comparison of points `j` and `j + 1`, `|M_j − M_{j+1}| / L`
+    /// (`+∞` where none is needed): each holds while `ω0` stays closer than
+    /// that to the stored values' `ω0` (module docs).
+    reach_sign: Vec<f64>,
+    reach_pair: Vec<f64>,
     edges: Vec<TrackedEdge>,
     /// Bound on `|∂M/∂ω0|` (J per rad/s).
     rate: f64,
@@ -629,9 +651,13 @@ impl Tracker {
             values: vec![f64::NAN; n],
             at: vec![f64::NAN; n],
             guesses: vec![f64::NAN; n],
-            since: vec![f64::NAN; n],
+            drifts: vec![f64::NAN; n],
+            guessed_at: vec![f64::NAN; n],
             thetas,
             candidates: Vec::new(),
+            is_candidate: vec![false; n],
+            reach_sign: vec![f64::NEG_INFINITY; n],
+            reach_pair: vec![f64::NEG_INFINITY; n],
             edges: Vec::new(),
             rate: 0.0,
             scans: 0,
@@ -653,8 +679,12 @@ impl Tracker {
     /// The full scan at this `ω0`, restarting the bookkeeping from it.
     fn rescan(&mut self, td: &Touchdown, evaluations: &mut u32) -> Vec<Interval> {
         let w0 = td.omega0_rad_s;
-        let (scan, spent) = full_scan(td, &self.thetas, &mut self.guesses, &self.settings);
+        let mut roots: Vec<f64> = (0..self.thetas.len()).map(|j| self.guess(j, w0)).collect();
+        let (scan, spent) = full_scan(td, &self.thetas, &mut roots, &self.settings);
         *evaluations += spent;
+        for (j, &root) in roots.iter().enumerate() {
+            self.store_root(j, root, w0);
+        }
         for (j, &m) in scan.margins.iter().enumerate() {
             self.observe(j, m, w0);
         }
@@ -663,6 +693,13 @@ impl Tracker {
             .iter()
             .map(|&(j, fm)| (j, fm, [w0; 2]))
             .collect();
+        self.is_candidate.fill(false);
+        for &(j, _) in &scan.candidates {
+            self.is_candidate[j] = true;
+        }
+        for j in 0..self.thetas.len() {
+            self.update_reach(j);
+        }
         // An edge continues an old one if the old one predicts it: it keeps
         // the history that the extrapolation needs.
         let old = std::mem::take(&mut self.edges);
@@ -681,7 +718,7 @@ impl Tracker {
                         hi: e.hi,
                         history: Vec::new(),
                         slopes: Vec::new(),
-                        guess: f64::NAN,
+                        roots: Vec::new(),
                     });
                 tracked.lo = e.lo;
                 tracked.hi = e.hi;
@@ -702,7 +739,7 @@ impl Tracker {
         }
         self.values[j] = m;
         self.at[j] = w0;
-        self.since[j] = 0.0;
+        self.update_reach(j);
     }
 
     /// Evaluate grid point `j` again; a changed sign is a changed decision.
@@ -711,12 +748,10 @@ impl Tracker {
         if self.at[j] == w0 {
             return Ok(());
         }
-        let guess = self.guesses[j];
+        let guess = self.guess(j, w0);
         let s = td.margin(self.thetas[j], guess.is_finite().then_some(guess));
         *evaluations += 1;
-        if s.omega_i_rad_s.is_finite() {
-            self.guesses[j] = s.omega_i_rad_s;
-        }
+        self.store_root(j, s.omega_i_rad_s, w0);
         let was_inside = self.values[j] > 0.0;
         self.observe(j, s.margin_j, w0);
         if (s.margin_j > 0.0) != was_inside {
@@ -725,18 +760,102 @@ impl Tracker {
         Ok(())
     }
 
-    /// The stored value of grid point `j` surely has its sign at `ω0`.
-    fn sign_sure(&self, j: usize) -> bool {
-        let v = self.values[j];
-        // −∞ (a fall) is re-checked by the turn-by-turn refresh.
-        !v.is_finite() || v.abs() > self.rate * self.since[j]
+    /// The warm start of grid point `j`'s impact solve at `w0`: its last
+    /// root moved by its drift (NaN if none).
+    fn guess(&self, j: usize, w0: f64) -> f64 {
+        let moved = self.guesses[j] + self.drifts[j] * (w0 - self.guessed_at[j]);
+        if moved.is_finite() {
+            moved
+        } else {
+            self.guesses[j]
+        }
     }
 
-    /// The comparison of grid points `j` and `k` surely holds at `ω0`.
-    fn order_sure(&self, j: usize, k: usize) -> bool {
-        let (a, b) = (self.values[j], self.values[k]);
-        let drift = self.rate * (self.since[j] + self.since[k]);
-        !a.is_finite() || !b.is_finite() || (a - b).abs() > drift
+    /// Keep grid point `j`'s impact root found at `w0` (if any) and its drift.
+    fn store_root(&mut self, j: usize, root: f64, w0: f64) {
+        if !root.is_finite() {
+            return;
+        }
+        let dw = w0 - self.guessed_at[j];
+        self.drifts[j] = if dw != 0.0 {
+            (root - self.guesses[j]) / dw
+        } else {
+            f64::NAN
+        };
+        self.guesses[j] = root;
+        self.guessed_at[j] = w0;
+    }
+
+    /// Recompute the reaches of grid point `j`'s certificates (after its
+    /// value or the rate bound changed).
+    fn update_reach(&mut self, j: usize) {
+        let n = self.thetas.len();
+        let v = self.values[j];
+        // −∞ (a fall) is re-checked by the turn-by-turn refresh.
+        self.reach_sign[j] = if v.is_finite() {
+            or_none(v.abs() / self.rate)
+        } else {
+            f64::INFINITY
+        };
+        if j >= 1 {
+            self.reach_pair[j - 1] = self.pair_reach(j - 1);
+        }
+        if j + 1 < n {
+            self.reach_pair[j] = self.pair_reach(j);
+        }
+    }
+
+    /// The reach of the comparison of grid points `k` and `k + 1`, where
+    /// it decides the local-maximum pattern: a point inside the grid at or
+    /// below zero is compared with both neighbours.
+    fn pair_reach(&self, k: usize) -> f64 {
+        let n = self.thetas.len();
+        let (a, b) = (self.values[k], self.values[k + 1]);
+        let watched = |j: usize, v: f64| j >= 1 && j + 1 < n && v <= 0.0;
+        if !a.is_finite() || !b.is_finite() || !(watched(k, a) || watched(k + 1, b)) {
+            return f64::INFINITY;
+        }
+        or_none((a - b).abs() / self.rate)
+    }
+
+    /// Check every grid certificate at this `ω0`, refreshing each point
+    /// whose certificate no longer covers it, until none is left to refresh
+    /// and the rate bound is the one the reaches were computed with (`rate`
+    /// before any refresh of this `ω0`).
+    fn check_grid(
+        &mut self,
+        td: &Touchdown,
+        mut rate: f64,
+        evaluations: &mut u32,
+    ) -> Result<(), Changed> {
+        let w0 = td.omega0_rad_s;
+        let n = self.thetas.len();
+        let since = |at: f64| (w0 - at).abs();
+        loop {
+            if self.rate != rate {
+                rate = self.rate;
+                for j in 0..n {
+                    self.update_reach(j);
+                }
+            }
+            let mut again = false;
+            for j in 0..n {
+                if since(self.at[j]) >= self.reach_sign[j] {
+                    self.refresh(td, j, evaluations)?;
+                }
+                // The comparison with the left neighbour, after `j`'s own
+                // refresh.
+                if j >= 1 && since(self.at[j - 1]) + since(self.at[j]) >= self.reach_pair[j - 1] {
+                    // Refreshing `j − 1` moves its comparison on the left.
+                    again |= j >= 2 && self.at[j - 1] != w0;
+                    self.refresh(td, j - 1, evaluations)?;
+                    self.refresh(td, j, evaluations)?;
+                }
+            }
+            if !again && self.rate == rate {
+                return Ok(());
+            }
+        }
     }
 
     /// The hidden maxima of candidate `k` at or below zero: each stays so
@@ -799,46 +918,37 @@ impl Tracker {
         }
         let w0 = td.omega0_rad_s;
         let n = self.thetas.len();
-        for (since, &at) in self.since.iter_mut().zip(&self.at) {
-            *since = (w0 - at).abs();
-        }
-        // Grid signs, one point refreshed in turn whatever its margin.
-        self.refresh(td, self.cursor, evaluations)?;
-        self.cursor = (self.cursor + 1) % n;
-        for j in 0..n {
-            if !self.sign_sure(j) {
-                self.refresh(td, j, evaluations)?;
-            }
-        }
-        // The sampled local maxima at or below zero.
-        let mut k = 0;
-        for j in 1..n.saturating_sub(1) {
-            if self.values[j] > 0.0 || !self.values[j].is_finite() {
-                continue;
-            }
-            for nb in [j - 1, j + 1] {
-                if !self.order_sure(j, nb) {
-                    self.refresh(td, j, evaluations)?;
-                    self.refresh(td, nb, evaluations)?;
+        // Grid signs and comparisons, one point refreshed in turn whatever
+        // its margin.
+        let mut rate = self.rate;
+        let c = self.cursor;
+        self.refresh(td, c, evaluations)?;
+        self.cursor = (c + 1) % n;
+        loop {
+            self.check_grid(td, rate, evaluations)?;
+            rate = self.rate;
+            // The sampled local maxima at or below zero: the pattern can
+            // change only next to a point refreshed at this `ω0`.
+            for j in 1..n.saturating_sub(1) {
+                let fresh = self.at[j - 1] == w0 || self.at[j] == w0 || self.at[j + 1] == w0;
+                if fresh && is_candidate(&self.values, j) != self.is_candidate[j] {
+                    return Err(Changed);
                 }
             }
-            if is_candidate(&self.values, j) {
-                match self.candidates.get(k) {
-                    Some(&(cj, _, _)) if cj == j => self.recheck_halves(td, k, evaluations)?,
-                    _ => return Err(Changed),
-                }
-                k += 1;
+            for k in 0..self.candidates.len() {
+                self.recheck_halves(td, k, evaluations)?;
             }
-        }
-        if k != self.candidates.len() {
-            return Err(Changed);
+            // A refresh there may have raised the rate bound: check again.
+            if self.rate == rate {
+                break;
+            }
         }
         // The edges.
         let tol = BAND_EDGE_TOL_RAD.max(self.settings.edge_tol_rad);
         let mut previous = f64::NEG_INFINITY;
         for e in &mut self.edges {
             let (predicted, slope) = e.predict(w0);
-            let mut last = e.guess;
+            let mut last = e.root_guess(w0);
             let mut f = |t: f64| {
                 *evaluations += 1;
                 let s = td.margin(t, last.is_finite().then_some(last));
@@ -853,7 +963,9 @@ impl Tracker {
                 return Err(Changed);
             }
             previous = theta;
-            e.guess = last;
+            if last.is_finite() {
+                push_last(&mut e.roots, (w0, last), 3);
+            }
             e.record(w0, theta, slope);
         }
         let (lo, hi) = (self.thetas[0], self.thetas[n - 1]);
@@ -957,4 +1069,14 @@ fn refine(
         x = next;
     }
     None
+}
+
+/// A reach that cannot be told (NaN: a zero margin under a zero rate bound)
+/// is none.
+fn or_none(reach: f64) -> f64 {
+    if reach.is_nan() {
+        f64::NEG_INFINITY
+    } else {
+        reach
+    }
 }
