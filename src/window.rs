@@ -184,9 +184,10 @@ const WARM_START_RAD: f64 = 0.15;
 pub const BAND_EDGE_TOL_RAD: f64 = 5e-10;
 
 /// Consecutive `ω0` of a band that share one continuation (module docs). Two
-/// full scans start each chunk (the second measures `∂M/∂ω0`), about
-/// 0.8 margin evaluations per window at 128.
-pub const BAND_CHUNK: usize = 128;
+/// full scans start each chunk (the second measures `∂M/∂ω0`), about 100
+/// margin evaluations, 0.2 per window at 512; a 1000-`ω0` band is two
+/// chunks, one per core of [`band_parallel`] on two.
+pub const BAND_CHUNK: usize = 512;
 
 /// The bound on `|∂M/∂ω0|` is this many times the largest rate seen.
 const RATE_SAFETY: f64 = 2.0;
@@ -627,6 +628,10 @@ struct Tracker {
     /// that to the stored values' `ω0` (module docs).
     reach_sign: Vec<f64>,
     reach_pair: Vec<f64>,
+    /// Scratch: `|ω0 − ω0'_j|`, and a 0 after the last point.
+    dist: Vec<f64>,
+    /// The grid points evaluated at the current `ω0`.
+    fresh: Vec<usize>,
     edges: Vec<TrackedEdge>,
     /// Bound on `|∂M/∂ω0|` (J per rad/s).
     rate: f64,
@@ -658,6 +663,8 @@ impl Tracker {
             is_candidate: vec![false; n],
             reach_sign: vec![f64::NEG_INFINITY; n],
             reach_pair: vec![f64::NEG_INFINITY; n],
+            dist: vec![0.0; n + 1],
+            fresh: Vec::with_capacity(n),
             edges: Vec::new(),
             rate: 0.0,
             scans: 0,
@@ -751,6 +758,7 @@ impl Tracker {
         let guess = self.guess(j, w0);
         let s = td.margin(self.thetas[j], guess.is_finite().then_some(guess));
         *evaluations += 1;
+        self.fresh.push(j);
         self.store_root(j, s.omega_i_rad_s, w0);
         let was_inside = self.values[j] > 0.0;
         self.observe(j, s.margin_j, w0);
@@ -789,7 +797,6 @@ impl Tracker {
     /// Recompute the reaches of grid point `j`'s certificates (after its
     /// value or the rate bound changed).
     fn update_reach(&mut self, j: usize) {
-        let n = self.thetas.len();
         let v = self.values[j];
         // −∞ (a fall) is re-checked by the turn-by-turn refresh.
         self.reach_sign[j] = if v.is_finite() {
@@ -800,9 +807,7 @@ impl Tracker {
         if j >= 1 {
             self.reach_pair[j - 1] = self.pair_reach(j - 1);
         }
-        if j + 1 < n {
-            self.reach_pair[j] = self.pair_reach(j);
-        }
+        self.reach_pair[j] = self.pair_reach(j);
     }
 
     /// The reach of the comparison of grid points `k` and `k + 1`, where
@@ -810,6 +815,9 @@ impl Tracker {
     /// below zero is compared with both neighbours.
     fn pair_reach(&self, k: usize) -> f64 {
         let n = self.thetas.len();
+        if k + 1 >= n {
+            return f64::INFINITY;
+        }
         let (a, b) = (self.values[k], self.values[k + 1]);
         let watched = |j: usize, v: f64| j >= 1 && j + 1 < n && v <= 0.0;
         if !a.is_finite() || !b.is_finite() || !(watched(k, a) || watched(k + 1, b)) {
@@ -830,7 +838,6 @@ impl Tracker {
     ) -> Result<(), Changed> {
         let w0 = td.omega0_rad_s;
         let n = self.thetas.len();
-        let since = |at: f64| (w0 - at).abs();
         loop {
             if self.rate != rate {
                 rate = self.rate;
@@ -838,24 +845,46 @@ impl Tracker {
                     self.update_reach(j);
                 }
             }
-            let mut again = false;
-            for j in 0..n {
-                if since(self.at[j]) >= self.reach_sign[j] {
-                    self.refresh(td, j, evaluations)?;
-                }
-                // The comparison with the left neighbour, after `j`'s own
-                // refresh.
-                if j >= 1 && since(self.at[j - 1]) + since(self.at[j]) >= self.reach_pair[j - 1] {
-                    // Refreshing `j − 1` moves its comparison on the left.
-                    again |= j >= 2 && self.at[j - 1] != w0;
-                    self.refresh(td, j - 1, evaluations)?;
-                    self.refresh(td, j, evaluations)?;
-                }
+            // `dist[j] = |ω0 − ω0'_j|`, with a 0 after the last point (whose
+            // comparison on the right has infinite reach).
+            for (d, &at) in self.dist.iter_mut().zip(&self.at) {
+                *d = (w0 - at).abs();
             }
-            if !again && self.rate == rate {
+            let mut from = 0;
+            while let Some(k) = self.first_expired(from) {
+                let (d0, d1) = (self.dist[k], self.dist[k + 1]);
+                if d0 > 0.0 && d0 >= self.reach_sign[k] {
+                    self.refresh(td, k, evaluations)?;
+                }
+                if d0 + d1 > 0.0 && d0 + d1 >= self.reach_pair[k] {
+                    self.refresh(td, k, evaluations)?;
+                    self.refresh(td, k + 1, evaluations)?;
+                    self.dist[k + 1] = 0.0;
+                }
+                self.dist[k] = 0.0;
+                // The comparison on the left of `k` moved with it.
+                from = k.saturating_sub(1);
+            }
+            if self.rate == rate {
                 return Ok(());
             }
         }
+    }
+
+    /// The first grid point from `from` on whose sign, or comparison with
+    /// its right neighbour, is no longer covered by its reach at the
+    /// distances `dist` (a comparison of two values of this `ω0` is exact).
+    fn first_expired(&self, from: usize) -> Option<usize> {
+        let n = self.thetas.len();
+        let dist = self.dist.get(from..=n)?;
+        let signs = self.reach_sign.get(from..n)?;
+        let pairs = self.reach_pair.get(from..n)?;
+        dist.windows(2)
+            .zip(signs.iter().zip(pairs))
+            .position(|(d, (&sign, &pair))| {
+                (d[0] > 0.0 && d[0] >= sign) || (d[0] + d[1] > 0.0 && d[0] + d[1] >= pair)
+            })
+            .map(|i| i + from)
     }
 
     /// The hidden maxima of candidate `k` at or below zero: each stays so
@@ -922,6 +951,7 @@ impl Tracker {
         // its margin.
         let mut rate = self.rate;
         let c = self.cursor;
+        self.fresh.clear();
         self.refresh(td, c, evaluations)?;
         self.cursor = (c + 1) % n;
         loop {
@@ -929,10 +959,11 @@ impl Tracker {
             rate = self.rate;
             // The sampled local maxima at or below zero: the pattern can
             // change only next to a point refreshed at this `ω0`.
-            for j in 1..n.saturating_sub(1) {
-                let fresh = self.at[j - 1] == w0 || self.at[j] == w0 || self.at[j + 1] == w0;
-                if fresh && is_candidate(&self.values, j) != self.is_candidate[j] {
-                    return Err(Changed);
+            for &f in &self.fresh {
+                for j in f.saturating_sub(1)..(f + 2).min(n) {
+                    if is_candidate(&self.values, j) != self.is_candidate[j] {
+                        return Err(Changed);
+                    }
                 }
             }
             for k in 0..self.candidates.len() {
