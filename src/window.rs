@@ -30,39 +30,49 @@
 //!
 //! Along a band the full scan's decisions change rarely, so each window
 //! after the first two of a chunk of consecutive `ω0` reuses them, and only
-//! re-decides what can have changed:
+//! re-decides what can have changed (docs/model.md §4.5):
 //!
 //! - **Grid signs and the local-maximum pattern** are kept from the last
 //!   evaluation of each grid point, at `ω0'`, together with a bound
 //!   `L ≥ |∂M/∂ω0|` (twice the largest rate any grid point has shown in this
 //!   chunk). A stored `M_j` keeps its sign while `|M_j| > L |ω0 − ω0'|`, and a
 //!   comparison `M_j ≥ M_k` holds while `|M_j − M_k| > L (|ω0 − ω0'_j| +
-//!   |ω0 − ω0'_k|)`; a point that fails its test is evaluated again. One grid
-//!   point per `ω0`, in turn, is evaluated anyway (which also refreshes `L`
-//!   and re-checks points at −∞).
+//!   |ω0 − ω0'_k|)`; each is stored as its reach (`|M_j| / L`,
+//!   `|M_j − M_k| / L`), and a point whose reach no longer covers `ω0` is
+//!   evaluated again, until none is left and `L` is stable. One grid point
+//!   per `ω0`, in turn, is evaluated anyway (which also refreshes `L` and
+//!   re-checks points at −∞). Each solve starts from the point's last root
+//!   moved by its drift in `ω0`.
 //! - **A maximised hidden maximum** `M* ≤ 0` stays non-positive while
 //!   `M* + L |ω0 − ω0'| < 0`.
+//! - **A changed grid sign or local-maximum pattern** (an edge crossed a
+//!   grid point) is decided again from the certified grid as the full scan
+//!   decides: a new sampled local maximum has its halves searched, and each
+//!   cell that holds an edge (a sign change, or a hidden interval's two
+//!   cells) is taken by the one tracked edge of its direction predicted
+//!   inside it.
 //! - **Each edge** is predicted by quadratic extrapolation in `ω0` of its last
-//!   three positions, then refined by secant steps starting with the slope
-//!   `∂M/∂θ0` carried from the last `ω0`. Every step lands a quarter of the
-//!   tolerance beyond its estimate, so that two evaluations soon straddle the
-//!   edge: it is accepted only inside a bracket `[a, b]` with `M(a) ≤ 0 <
-//!   M(b)` (or the reverse) of width at most [`BAND_EDGE_TOL_RAD`], inside the
-//!   grid cell where the full scan found it, with no other sign change among
-//!   the points evaluated; a secant step leaving a wider bracket hands over to
-//!   Brent's method on it.
+//!   three positions (its impact root likewise, as the warm start), then
+//!   refined by secant steps starting with the slope `∂M/∂θ0` carried from
+//!   the last `ω0`. Every step lands a quarter of the tolerance beyond its
+//!   estimate, so that two evaluations soon straddle the edge: it is
+//!   accepted only inside a bracket `[a, b]` with `M(a) ≤ 0 < M(b)` (or the
+//!   reverse) of width at most [`BAND_EDGE_TOL_RAD`], inside the grid cell
+//!   assigned to it, with no other sign change among the points evaluated;
+//!   a secant step leaving a wider bracket hands over to Brent's method on
+//!   it.
 //!
-//! Any test that fails — a grid sign flips, the set of sampled local maxima
-//! changes, a hidden maximum may have become positive, an edge does not
-//! converge within a few steps or leaves its cell, the edges change order —
-//! sends that `ω0` to the full scan, which restarts the bookkeeping. While
-//! all of them pass, the full scan at this `ω0` would see the same grid signs
-//! and local maxima and hence return the same intervals, each edge in the same
-//! cell: the continuation returns the full scan's intervals (with the same cut
-//! flags), edges within [`BAND_EDGE_TOL_RAD`] instead of `edge_tol_rad`. A
-//! band is cut into chunks of [`BAND_CHUNK`] consecutive `ω0`, each starting
-//! afresh, so that [`band_parallel`] (chunks on all cores) returns exactly
-//! what [`band`] does.
+//! Any test that fails — a hidden maximum may have become positive, a cell
+//! has no tracked edge or more than one, an edge does not converge within a
+//! few steps or leaves its cell, the edges change order — sends that `ω0`
+//! to the full scan, which restarts the bookkeeping. While all of them pass,
+//! the full scan at this `ω0` would see the same grid signs and local maxima
+//! and hence return the same intervals, each edge in the same cell: the
+//! continuation returns the full scan's intervals (with the same cut flags),
+//! edges within [`BAND_EDGE_TOL_RAD`] instead of `edge_tol_rad`. A band is
+//! cut into chunks of [`BAND_CHUNK`] consecutive `ω0`, each starting afresh,
+//! so that [`band_parallel`] (chunks on all cores) returns exactly what
+//! [`band`] does.
 
 use serde::Serialize;
 
@@ -341,15 +351,9 @@ fn analyse(margin: &impl Fn(f64) -> f64, thetas: &[f64], margins: Vec<f64>, tol:
                 .into_iter()
                 .enumerate()
             {
-                // A failed search is judged, as before, by the sample.
-                let Some((tm, fm)) = roots::maximise(margin, lo, hi, 1e-10) else {
-                    continue;
-                };
-                // A maximum no higher than the sample M_j is that sample:
-                // the half holds an interval only once M_j > 0, which the
-                // grid's sign test watches (−∞: nothing else to watch).
-                found[half] = if fm > m0 { fm } else { f64::NEG_INFINITY };
-                if fm > 0.0 {
+                let (kept, argmax) = search_half(margin, lo, hi, m0);
+                found[half] = kept;
+                if let Some(tm) = argmax {
                     let (cell_lo, cell_hi) = (thetas[j - 1], thetas[j + 1]);
                     edges.push(ScanEdge {
                         theta: edge(lo, tm),
@@ -384,6 +388,21 @@ fn analyse(margin: &impl Fn(f64) -> f64, thetas: &[f64], margins: Vec<f64>, tol:
         intervals,
         regular,
     }
+}
+
+/// The full scan's search of one half `[lo, hi]` next to a sampled local
+/// maximum `m0 ≤ 0` (module docs): the maximum kept for it, and where the
+/// maximum lies if it is above zero (a hidden interval).
+fn search_half(margin: &impl Fn(f64) -> f64, lo: f64, hi: f64, m0: f64) -> (f64, Option<f64>) {
+    // A failed search is judged, as before, by the sample.
+    let Some((tm, fm)) = roots::maximise(margin, lo, hi, 1e-10) else {
+        return (m0, None);
+    };
+    // A maximum no higher than the sample M_j is that sample: the half holds
+    // an interval only once M_j > 0, which the grid's sign test watches (−∞:
+    // nothing else to watch).
+    let kept = if fm > m0 { fm } else { f64::NEG_INFINITY };
+    (kept, (fm > 0.0).then_some(tm))
 }
 
 /// Grid point `j` (not an end) is a sampled local maximum at or below zero,
@@ -630,8 +649,10 @@ struct Tracker {
     reach_pair: Vec<f64>,
     /// Scratch: `|ω0 − ω0'_j|`, and a 0 after the last point.
     dist: Vec<f64>,
-    /// The grid points evaluated at the current `ω0`.
+    /// The grid points evaluated at the current `ω0`, and whether one of
+    /// them changed sign.
     fresh: Vec<usize>,
+    flipped: bool,
     edges: Vec<TrackedEdge>,
     /// Bound on `|∂M/∂ω0|` (J per rad/s).
     rate: f64,
@@ -665,6 +686,7 @@ impl Tracker {
             reach_pair: vec![f64::NEG_INFINITY; n],
             dist: vec![0.0; n + 1],
             fresh: Vec::with_capacity(n),
+            flipped: false,
             edges: Vec::new(),
             rate: 0.0,
             scans: 0,
@@ -749,7 +771,8 @@ impl Tracker {
         self.update_reach(j);
     }
 
-    /// Evaluate grid point `j` again; a changed sign is a changed decision.
+    /// Evaluate grid point `j` again; a changed sign is marked in `flipped`,
+    /// for the decisions to be made again.
     fn refresh(&mut self, td: &Touchdown, j: usize, evaluations: &mut u32) -> Result<(), Changed> {
         let w0 = td.omega0_rad_s;
         if self.at[j] == w0 {
@@ -762,9 +785,7 @@ impl Tracker {
         self.store_root(j, s.omega_i_rad_s, w0);
         let was_inside = self.values[j] > 0.0;
         self.observe(j, s.margin_j, w0);
-        if (s.margin_j > 0.0) != was_inside {
-            return Err(Changed);
-        }
+        self.flipped |= (s.margin_j > 0.0) != was_inside;
         Ok(())
     }
 
@@ -935,6 +956,75 @@ impl Tracker {
         Ok(())
     }
 
+    /// The full scan's decisions from the certified grid values at this
+    /// `ω0` (module docs): the sampled local maxima (a new one searched as
+    /// the full scan does, a kept one with its maxima), and the cell of each
+    /// edge, each taken by the one tracked edge of its direction predicted
+    /// inside it (`Changed` if none or more than one).
+    fn redecide(&mut self, td: &Touchdown, evaluations: &mut u32) -> Result<(), Changed> {
+        self.flipped = false;
+        let w0 = td.omega0_rad_s;
+        let n = self.thetas.len();
+        let t = &self.thetas;
+        let old = std::mem::take(&mut self.candidates);
+        let mut cells = Vec::new();
+        for j in 0..n - 1 {
+            let (in0, in1) = (self.values[j] > 0.0, self.values[j + 1] > 0.0);
+            if in0 != in1 {
+                cells.push((t[j], t[j + 1], in1));
+            }
+            if !is_candidate(&self.values, j) {
+                continue;
+            }
+            let candidate = match old.iter().find(|o| o.0 == j) {
+                Some(&kept) => kept,
+                None => {
+                    let guess = self.guesses[j];
+                    let spent = std::cell::Cell::new(0u32);
+                    let margin = |x: f64| {
+                        spent.set(spent.get() + 1);
+                        td.margin(x, guess.is_finite().then_some(guess)).margin_j
+                    };
+                    let m0 = self.values[j];
+                    let found = [(t[j - 1], t[j]), (t[j], t[j + 1])]
+                        .map(|(lo, hi)| search_half(&margin, lo, hi, m0).0);
+                    *evaluations += spent.get();
+                    (j, found, [w0; 2])
+                }
+            };
+            for found in candidate.1 {
+                if found > 0.0 {
+                    cells.push((t[j - 1], t[j + 1], true));
+                    cells.push((t[j - 1], t[j + 1], false));
+                }
+            }
+            self.candidates.push(candidate);
+        }
+        self.is_candidate.fill(false);
+        for &(j, _, _) in &self.candidates {
+            self.is_candidate[j] = true;
+        }
+        let predicted: Vec<f64> = self.edges.iter().map(|e| e.predict(w0).0).collect();
+        let mut taken = vec![false; self.edges.len()];
+        let mut edges = Vec::with_capacity(cells.len());
+        for (lo, hi, rising) in cells {
+            let mut inside = (0..self.edges.len()).filter(|&i| {
+                !taken[i] && self.edges[i].rising == rising && (lo..=hi).contains(&predicted[i])
+            });
+            let (Some(i), None) = (inside.next(), inside.next()) else {
+                return Err(Changed);
+            };
+            taken[i] = true;
+            let mut edge = self.edges[i].clone();
+            edge.lo = lo;
+            edge.hi = hi;
+            edges.push((predicted[i], edge));
+        }
+        edges.sort_by(|a, b| a.0.total_cmp(&b.0));
+        self.edges = edges.into_iter().map(|(_, e)| e).collect();
+        Ok(())
+    }
+
     /// The intervals at this `ω0` by continuation, or `Changed` if a
     /// decision of the last full scan may no longer hold.
     fn continue_to(
@@ -952,25 +1042,28 @@ impl Tracker {
         let mut rate = self.rate;
         let c = self.cursor;
         self.fresh.clear();
+        self.flipped = false;
         self.refresh(td, c, evaluations)?;
         self.cursor = (c + 1) % n;
         loop {
             self.check_grid(td, rate, evaluations)?;
             rate = self.rate;
-            // The sampled local maxima at or below zero: the pattern can
-            // change only next to a point refreshed at this `ω0`.
-            for &f in &self.fresh {
-                for j in f.saturating_sub(1)..(f + 2).min(n) {
-                    if is_candidate(&self.values, j) != self.is_candidate[j] {
-                        return Err(Changed);
-                    }
-                }
+            // A grid sign, or the pattern of sampled local maxima at or
+            // below zero (which can change only next to a point refreshed
+            // at this `ω0`), changed: decide again.
+            let moved = self.fresh.iter().any(|&f| {
+                (f.saturating_sub(1)..(f + 2).min(n))
+                    .any(|j| is_candidate(&self.values, j) != self.is_candidate[j])
+            });
+            if self.flipped || moved {
+                self.redecide(td, evaluations)?;
             }
             for k in 0..self.candidates.len() {
                 self.recheck_halves(td, k, evaluations)?;
             }
-            // A refresh there may have raised the rate bound: check again.
-            if self.rate == rate {
+            // A refresh there may have raised the rate bound or flipped a
+            // sign: check again.
+            if self.rate == rate && !self.flipped {
                 break;
             }
         }

@@ -2,7 +2,7 @@
 
 use crate::common::paper;
 use landing::model::Touchdown;
-use landing::window::{band, intervals, window, WindowSettings};
+use landing::window::{band, intervals, linspace, window, WindowSettings, BAND_CHUNK};
 use landing::{BalanceRule, Problem};
 
 /// The issue asks for edges accurate to 1e-9 rad: 1e-9 rad inside each
@@ -180,8 +180,8 @@ fn continuation_band_equals_the_full_scan_on_the_paper_problems() {
             let (cont, full) = band_matches_full_scan(&p, rule, 1000, &settings, name);
             eprintln!("{name} {rule:?}: {cont:.2} evaluations per window (full scan {full:.2})");
             // The speed aim (≤ 1.5 µs a window at ~130 ns an evaluation)
-            // needs about 11 evaluations a window; measured 7.1–11.4 here
-            // (53–86 for the full scan). 12 flags a regression.
+            // needs about 11 evaluations a window; measured 6.2–7.8 here
+            // (59–86 for the full scan). 12 flags a regression.
             assert!(
                 cont < 12.0,
                 "{name} {rule:?}: {cont} evaluations per window"
@@ -201,6 +201,56 @@ fn continuation_band_follows_windows_narrower_than_the_grid() {
             band_matches_full_scan(&p, rule, 1000, &WindowSettings::default(), "tiny feet");
         eprintln!("tiny feet {rule:?}: {cont:.2} evaluations per window (full scan {full:.2})");
     }
+}
+
+/// docs/model.md §4.5: when an edge crosses a grid point (a grid sign
+/// flips) the continuation decides again from the grid instead of running
+/// the full scan. On `paper-double` (capture, 1000 ω0) the window's edges
+/// cross grid points of the 0.1 rad grid; at each crossing where the number
+/// of grid points inside the window grows (no new sampled local maximum to
+/// search) the band spends fewer evaluations than the 31 grid points a full
+/// scan starts with, and (checked by `band_matches_full_scan`) its window is
+/// the full scan's.
+#[test]
+fn a_grid_point_crossed_by_an_edge_is_decided_again_without_a_full_scan() {
+    let p = paper("paper-double");
+    let settings = WindowSettings::default();
+    let rule = BalanceRule::Capture;
+    band_matches_full_scan(&p, rule, 1000, &settings, "paper-double");
+    let windows = band(&p, rule, 1000, &settings);
+    let grid = linspace(
+        settings.theta0_lo_rad,
+        settings.theta0_hi_rad,
+        settings.scan_points,
+    );
+    let inside = |w: &landing::window::Window| {
+        grid.iter()
+            .filter(|&&t| {
+                w.intervals
+                    .iter()
+                    .any(|iv| iv.theta0_min_rad < t && t < iv.theta0_max_rad)
+            })
+            .count()
+    };
+    let mut crossings = 0;
+    for (k, pair) in windows.windows(2).enumerate() {
+        // The first two windows of a chunk are full scans.
+        if (k + 1) % BAND_CHUNK < 2 {
+            continue;
+        }
+        if inside(&pair[1]) > inside(&pair[0]) {
+            crossings += 1;
+            assert!(
+                pair[1].evaluations < settings.scan_points as u32,
+                "ω0 {}: {} evaluations",
+                pair[1].omega0_rad_s,
+                pair[1].evaluations
+            );
+        }
+    }
+    // The upper edge passes −0.1 and −0.2 rad, the lower one −0.2 and
+    // −0.3 rad over the band (results/paper/windows-double.csv).
+    assert!(crossings >= 2, "{crossings} crossings");
 }
 
 /// The gymnast of `paper-double` with 1 mm feet.
@@ -241,11 +291,11 @@ fn random_problem(rng: &mut Seeded) -> Problem {
 }
 
 /// Issue 7, §4: the continuation equals the full scan on random problems
-/// too (12 problems × both rules × 300 ω0, seeded).
+/// too (24 problems × both rules × 300 ω0, seeded).
 #[test]
 fn continuation_band_equals_the_full_scan_on_random_problems() {
     let mut rng = Seeded(7);
-    for k in 0..12 {
+    for k in 0..24 {
         let p = random_problem(&mut rng);
         for rule in [BalanceRule::Capture, BalanceRule::Paper] {
             let label = format!("random problem {k}");
