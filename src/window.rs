@@ -604,23 +604,22 @@ fn push_last(v: &mut Vec<(f64, f64)>, p: (f64, f64), keep: usize) {
     v.push(p);
 }
 
-/// Polynomial extrapolation (Lagrange, degree one less than the points) of
-/// `(x, y)` points to `x`.
+/// Polynomial extrapolation (degree one less than the points, at most
+/// three) of `(x, y)` points to `x`, in Newton's divided-difference form;
+/// NaN without points.
 fn extrapolate(points: &[(f64, f64)], x: f64) -> f64 {
-    let mut sum = 0.0;
-    for (i, &(xi, yi)) in points.iter().enumerate() {
-        let mut l = 1.0;
-        for (k, &(xk, _)) in points.iter().enumerate() {
-            if k != i {
-                l *= (x - xk) / (xi - xk);
-            }
+    match *points {
+        [] => f64::NAN,
+        [(_, y0)] => y0,
+        [(x0, y0), (x1, y1)] => y0 + (y1 - y0) / (x1 - x0) * (x - x0),
+        [(x0, y0), (x1, y1), (x2, y2)] => {
+            let d01 = (y1 - y0) / (x1 - x0);
+            let d12 = (y2 - y1) / (x2 - x1);
+            let d012 = (d12 - d01) / (x2 - x0);
+            y0 + (x - x0) * (d01 + (x - x1) * d012)
         }
-        sum += l * yi;
-    }
-    if points.is_empty() {
-        f64::NAN
-    } else {
-        sum
+        // Not kept (`TrackedEdge::record` keeps three): the last three.
+        [.., a, b, c] => extrapolate(&[a, b, c], x),
     }
 }
 
@@ -903,7 +902,9 @@ impl Tracker {
         dist.windows(2)
             .zip(signs.iter().zip(pairs))
             .position(|(d, (&sign, &pair))| {
-                (d[0] > 0.0 && d[0] >= sign) || (d[0] + d[1] > 0.0 && d[0] + d[1] >= pair)
+                let both = d[0] + d[1];
+                // Without short circuits: the loop stays branch-free.
+                (d[0] > 0.0) & (d[0] >= sign) | (both > 0.0) & (both >= pair)
             })
             .map(|i| i + from)
     }
@@ -1202,5 +1203,32 @@ fn or_none(reach: f64) -> f64 {
         f64::NEG_INFINITY
     } else {
         reach
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::extrapolate;
+
+    /// The edge predictor is exact on polynomials of its degree: a quadratic
+    /// from three points, a line from two, a constant from one (to rounding:
+    /// values of order 1, differences of order 0.01, so 1e-12 is some 10³
+    /// ulps of room); with more than three points it uses the last three,
+    /// and without any it says so with NaN.
+    #[test]
+    fn extrapolation_is_exact_on_its_degree_and_uses_the_last_points() {
+        let quadratic = |x: f64| 0.3 - 0.02 * x + 0.001 * x * x;
+        let at = |xs: &[f64]| xs.iter().map(|&x| (x, quadratic(x))).collect::<Vec<_>>();
+        let three = at(&[10.0, 10.01, 10.02]);
+        assert!((extrapolate(&three, 10.03) - quadratic(10.03)).abs() < 1e-12);
+        let line = |x: f64| 1.0 + 0.5 * x;
+        let two = [(2.0, line(2.0)), (2.5, line(2.5))];
+        assert!((extrapolate(&two, 3.1) - line(3.1)).abs() < 1e-12);
+        assert_eq!(extrapolate(&[(1.0, 4.0)], 7.0), 4.0);
+        assert!(extrapolate(&[], 1.0).is_nan());
+        // A first point off the quadratic is not used.
+        let mut four = vec![(9.99, 100.0)];
+        four.extend(three);
+        assert!((extrapolate(&four, 10.03) - quadratic(10.03)).abs() < 1e-12);
     }
 }
