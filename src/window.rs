@@ -728,8 +728,11 @@ impl Tracker {
         for j in 0..self.thetas.len() {
             self.update_reach(j);
         }
-        // An edge continues an old one if the old one predicts it: it keeps
-        // the history that the extrapolation needs.
+        // An edge continues the old one of its direction whose prediction is
+        // nearest to it inside its cell: it keeps the history that the
+        // extrapolation needs (an edge that moves more per ω0 than a short
+        // history predicts, as a narrow window's, would otherwise start
+        // afresh at every ω0).
         let old = std::mem::take(&mut self.edges);
         self.edges = scan
             .edges
@@ -738,7 +741,10 @@ impl Tracker {
                 let mut tracked = old
                     .iter()
                     .filter(|o| o.rising == e.rising)
-                    .find(|o| (o.predict(w0).0 - e.theta).abs() < 1e-4)
+                    .map(|o| (o, o.predict(w0).0))
+                    .filter(|&(_, p)| (e.lo..=e.hi).contains(&p))
+                    .min_by(|a, b| (a.1 - e.theta).abs().total_cmp(&(b.1 - e.theta).abs()))
+                    .map(|(o, _)| o)
                     .cloned()
                     .unwrap_or(TrackedEdge {
                         rising: e.rising,

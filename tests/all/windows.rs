@@ -192,7 +192,8 @@ fn continuation_band_equals_the_full_scan_on_the_paper_problems() {
 
 /// The narrow windows of the 1 mm-feet gymnast (found by the full scan only
 /// through its local-maximum refinement) are followed by the continuation
-/// too: same intervals, edges within 1e-9 rad, over 1000 ω0.
+/// too: same intervals, edges within 1e-9 rad, over 1000 ω0, without falling
+/// back to the full scan at every ω0.
 #[test]
 fn continuation_band_follows_windows_narrower_than_the_grid() {
     let p = tiny_feet();
@@ -200,6 +201,15 @@ fn continuation_band_follows_windows_narrower_than_the_grid() {
         let (cont, full) =
             band_matches_full_scan(&p, rule, 1000, &WindowSettings::default(), "tiny feet");
         eprintln!("tiny feet {rule:?}: {cont:.2} evaluations per window (full scan {full:.2})");
+        // The narrow window moves ~1.7e-4 rad per ω0, more than its width
+        // allows a stale prediction to miss by; a full scan must hand each
+        // edge its history (docs/model.md §4.5), or every ω0 is a full scan
+        // (126 evaluations a window under `paper` before). Measured 6.8–6.9;
+        // 12 flags a regression.
+        assert!(
+            cont < 12.0,
+            "tiny feet {rule:?}: {cont} evaluations per window"
+        );
     }
 }
 
