@@ -30,39 +30,49 @@
 //!
 //! Along a band the full scan's decisions change rarely, so each window
 //! after the first two of a chunk of consecutive `ω0` reuses them, and only
-//! re-decides what can have changed:
+//! re-decides what can have changed (docs/model.md §4.5):
 //!
 //! - **Grid signs and the local-maximum pattern** are kept from the last
 //!   evaluation of each grid point, at `ω0'`, together with a bound
 //!   `L ≥ |∂M/∂ω0|` (twice the largest rate any grid point has shown in this
 //!   chunk). A stored `M_j` keeps its sign while `|M_j| > L |ω0 − ω0'|`, and a
 //!   comparison `M_j ≥ M_k` holds while `|M_j − M_k| > L (|ω0 − ω0'_j| +
-//!   |ω0 − ω0'_k|)`; a point that fails its test is evaluated again. One grid
-//!   point per `ω0`, in turn, is evaluated anyway (which also refreshes `L`
-//!   and re-checks points at −∞).
+//!   |ω0 − ω0'_k|)`; each is stored as its reach (`|M_j| / L`,
+//!   `|M_j − M_k| / L`), and a point whose reach no longer covers `ω0` is
+//!   evaluated again, until none is left and `L` is stable. One grid point
+//!   per `ω0`, in turn, is evaluated anyway (which also refreshes `L` and
+//!   re-checks points at −∞). Each solve starts from the point's last root
+//!   moved by its drift in `ω0`.
 //! - **A maximised hidden maximum** `M* ≤ 0` stays non-positive while
 //!   `M* + L |ω0 − ω0'| < 0`.
+//! - **A changed grid sign or local-maximum pattern** (an edge crossed a
+//!   grid point) is decided again from the certified grid as the full scan
+//!   decides: a new sampled local maximum has its halves searched, and each
+//!   cell that holds an edge (a sign change, or a hidden interval's two
+//!   cells) is taken by the one tracked edge of its direction predicted
+//!   inside it.
 //! - **Each edge** is predicted by quadratic extrapolation in `ω0` of its last
-//!   three positions, then refined by secant steps starting with the slope
-//!   `∂M/∂θ0` carried from the last `ω0`. Every step lands a quarter of the
-//!   tolerance beyond its estimate, so that two evaluations soon straddle the
-//!   edge: it is accepted only inside a bracket `[a, b]` with `M(a) ≤ 0 <
-//!   M(b)` (or the reverse) of width at most [`BAND_EDGE_TOL_RAD`], inside the
-//!   grid cell where the full scan found it, with no other sign change among
-//!   the points evaluated; a secant step leaving a wider bracket hands over to
-//!   Brent's method on it.
+//!   three positions (its impact root likewise, as the warm start), then
+//!   refined by secant steps starting with the slope `∂M/∂θ0` carried from
+//!   the last `ω0`. Every step lands a quarter of the tolerance beyond its
+//!   estimate, so that two evaluations soon straddle the edge: it is
+//!   accepted only inside a bracket `[a, b]` with `M(a) ≤ 0 < M(b)` (or the
+//!   reverse) of width at most [`BAND_EDGE_TOL_RAD`], inside the grid cell
+//!   assigned to it, with no other sign change among the points evaluated;
+//!   a secant step leaving a wider bracket hands over to Brent's method on
+//!   it.
 //!
-//! Any test that fails — a grid sign flips, the set of sampled local maxima
-//! changes, a hidden maximum may have become positive, an edge does not
-//! converge within a few steps or leaves its cell, the edges change order —
-//! sends that `ω0` to the full scan, which restarts the bookkeeping. While
-//! all of them pass, the full scan at this `ω0` would see the same grid signs
-//! and local maxima and hence return the same intervals, each edge in the same
-//! cell: the continuation returns the full scan's intervals (with the same cut
-//! flags), edges within [`BAND_EDGE_TOL_RAD`] instead of `edge_tol_rad`. A
-//! band is cut into chunks of [`BAND_CHUNK`] consecutive `ω0`, each starting
-//! afresh, so that [`band_parallel`] (chunks on all cores) returns exactly
-//! what [`band`] does.
+//! Any test that fails — a hidden maximum may have become positive, a cell
+//! has no tracked edge or more than one, an edge does not converge within a
+//! few steps or leaves its cell, the edges change order — sends that `ω0`
+//! to the full scan, which restarts the bookkeeping. While all of them pass,
+//! the full scan at this `ω0` would see the same grid signs and local maxima
+//! and hence return the same intervals, each edge in the same cell: the
+//! continuation returns the full scan's intervals (with the same cut flags),
+//! edges within [`BAND_EDGE_TOL_RAD`] instead of `edge_tol_rad`. A band is
+//! cut into chunks of [`BAND_CHUNK`] consecutive `ω0`, each starting afresh,
+//! so that [`band_parallel`] (chunks on all cores) returns exactly what
+//! [`band`] does.
 
 use serde::Serialize;
 
@@ -184,9 +194,10 @@ const WARM_START_RAD: f64 = 0.15;
 pub const BAND_EDGE_TOL_RAD: f64 = 5e-10;
 
 /// Consecutive `ω0` of a band that share one continuation (module docs). Two
-/// full scans start each chunk (the second measures `∂M/∂ω0`), about
-/// 0.8 margin evaluations per window at 128.
-pub const BAND_CHUNK: usize = 128;
+/// full scans start each chunk (the second measures `∂M/∂ω0`), about 100
+/// margin evaluations, 0.2 per window at 512; a 1000-`ω0` band is two
+/// chunks, one per core of [`band_parallel`] on two.
+pub const BAND_CHUNK: usize = 512;
 
 /// The bound on `|∂M/∂ω0|` is this many times the largest rate seen.
 const RATE_SAFETY: f64 = 2.0;
@@ -340,15 +351,9 @@ fn analyse(margin: &impl Fn(f64) -> f64, thetas: &[f64], margins: Vec<f64>, tol:
                 .into_iter()
                 .enumerate()
             {
-                // A failed search is judged, as before, by the sample.
-                let Some((tm, fm)) = roots::maximise(margin, lo, hi, 1e-10) else {
-                    continue;
-                };
-                // A maximum no higher than the sample M_j is that sample:
-                // the half holds an interval only once M_j > 0, which the
-                // grid's sign test watches (−∞: nothing else to watch).
-                found[half] = if fm > m0 { fm } else { f64::NEG_INFINITY };
-                if fm > 0.0 {
+                let (kept, argmax) = search_half(margin, lo, hi, m0);
+                found[half] = kept;
+                if let Some(tm) = argmax {
                     let (cell_lo, cell_hi) = (thetas[j - 1], thetas[j + 1]);
                     edges.push(ScanEdge {
                         theta: edge(lo, tm),
@@ -383,6 +388,21 @@ fn analyse(margin: &impl Fn(f64) -> f64, thetas: &[f64], margins: Vec<f64>, tol:
         intervals,
         regular,
     }
+}
+
+/// The full scan's search of one half `[lo, hi]` next to a sampled local
+/// maximum `m0 ≤ 0` (module docs): the maximum kept for it, and where the
+/// maximum lies if it is above zero (a hidden interval).
+fn search_half(margin: &impl Fn(f64) -> f64, lo: f64, hi: f64, m0: f64) -> (f64, Option<f64>) {
+    // A failed search is judged, as before, by the sample.
+    let Some((tm, fm)) = roots::maximise(margin, lo, hi, 1e-10) else {
+        return (m0, None);
+    };
+    // A maximum no higher than the sample M_j is that sample: the half holds
+    // an interval only once M_j > 0, which the grid's sign test watches (−∞:
+    // nothing else to watch).
+    let kept = if fm > m0 { fm } else { f64::NEG_INFINITY };
+    (kept, (fm > 0.0).then_some(tm))
 }
 
 /// Grid point `j` (not an end) is a sampled local maximum at or below zero,
@@ -535,8 +555,9 @@ struct TrackedEdge {
     history: Vec<(f64, f64)>,
     /// `∂M/∂θ0` there at the same `ω0` (J/rad; NaN if unknown).
     slopes: Vec<(f64, f64)>,
-    /// The impact root at the last evaluation near it.
-    guess: f64,
+    /// The impact root `ωi` at its last positions `(ω0, ωi)`, oldest first:
+    /// extrapolated, the warm start of its first evaluation.
+    roots: Vec<(f64, f64)>,
 }
 
 impl TrackedEdge {
@@ -563,6 +584,17 @@ impl TrackedEdge {
             push_last(&mut self.slopes, (w0, slope), 2);
         }
     }
+
+    /// The impact root's guess at its predicted position at `w0`: the
+    /// extrapolated root, else the last one (NaN if none).
+    fn root_guess(&self, w0: f64) -> f64 {
+        let guess = extrapolate(&self.roots, w0);
+        if guess.is_finite() {
+            guess
+        } else {
+            self.roots.last().map_or(f64::NAN, |p| p.1)
+        }
+    }
 }
 
 fn push_last(v: &mut Vec<(f64, f64)>, p: (f64, f64), keep: usize) {
@@ -572,23 +604,22 @@ fn push_last(v: &mut Vec<(f64, f64)>, p: (f64, f64), keep: usize) {
     v.push(p);
 }
 
-/// Polynomial extrapolation (Lagrange, degree one less than the points) of
-/// `(x, y)` points to `x`.
+/// Polynomial extrapolation (degree one less than the points, at most
+/// three) of `(x, y)` points to `x`, in Newton's divided-difference form;
+/// NaN without points.
 fn extrapolate(points: &[(f64, f64)], x: f64) -> f64 {
-    let mut sum = 0.0;
-    for (i, &(xi, yi)) in points.iter().enumerate() {
-        let mut l = 1.0;
-        for (k, &(xk, _)) in points.iter().enumerate() {
-            if k != i {
-                l *= (x - xk) / (xi - xk);
-            }
+    match *points {
+        [] => f64::NAN,
+        [(_, y0)] => y0,
+        [(x0, y0), (x1, y1)] => y0 + (y1 - y0) / (x1 - x0) * (x - x0),
+        [(x0, y0), (x1, y1), (x2, y2)] => {
+            let d01 = (y1 - y0) / (x1 - x0);
+            let d12 = (y2 - y1) / (x2 - x1);
+            let d012 = (d12 - d01) / (x2 - x0);
+            y0 + (x - x0) * (d01 + (x - x1) * d012)
         }
-        sum += l * yi;
-    }
-    if points.is_empty() {
-        f64::NAN
-    } else {
-        sum
+        // Not kept (`TrackedEdge::record` keeps three): the last three.
+        [.., a, b, c] => extrapolate(&[a, b, c], x),
     }
 }
 
@@ -600,11 +631,27 @@ struct Tracker {
     values: Vec<f64>,
     at: Vec<f64>,
     guesses: Vec<f64>,
-    /// `|ω0 − at_j|` at the `ω0` being continued to (0 once refreshed).
-    since: Vec<f64>,
+    /// The drift `∂ωi/∂ω0` of each grid point's impact root between its last
+    /// two evaluations (NaN if unknown), and the `ω0` of `guesses`: a warm
+    /// start is the root moved by its drift.
+    drifts: Vec<f64>,
+    guessed_at: Vec<f64>,
     /// Sampled local maxima: grid index, maximum found on each side, and the
-    /// `ω0` each was found at.
+    /// `ω0` each was found at; and which grid points they are.
     candidates: Vec<(usize, [f64; 2], [f64; 2])>,
+    is_candidate: Vec<bool>,
+    /// The reach of each grid point's sign certificate, `|M_j| / L`, and of
+    /// the comparison of points `j` and `j + 1`, `|M_j − M_{j+1}| / L`
+    /// (`+∞` where none is needed): each holds while `ω0` stays closer than
+    /// that to the stored values' `ω0` (module docs).
+    reach_sign: Vec<f64>,
+    reach_pair: Vec<f64>,
+    /// Scratch: `|ω0 − ω0'_j|`, and a 0 after the last point.
+    dist: Vec<f64>,
+    /// The grid points evaluated at the current `ω0`, and whether one of
+    /// them changed sign.
+    fresh: Vec<usize>,
+    flipped: bool,
     edges: Vec<TrackedEdge>,
     /// Bound on `|∂M/∂ω0|` (J per rad/s).
     rate: f64,
@@ -629,9 +676,16 @@ impl Tracker {
             values: vec![f64::NAN; n],
             at: vec![f64::NAN; n],
             guesses: vec![f64::NAN; n],
-            since: vec![f64::NAN; n],
+            drifts: vec![f64::NAN; n],
+            guessed_at: vec![f64::NAN; n],
             thetas,
             candidates: Vec::new(),
+            is_candidate: vec![false; n],
+            reach_sign: vec![f64::NEG_INFINITY; n],
+            reach_pair: vec![f64::NEG_INFINITY; n],
+            dist: vec![0.0; n + 1],
+            fresh: Vec::with_capacity(n),
+            flipped: false,
             edges: Vec::new(),
             rate: 0.0,
             scans: 0,
@@ -653,8 +707,12 @@ impl Tracker {
     /// The full scan at this `ω0`, restarting the bookkeeping from it.
     fn rescan(&mut self, td: &Touchdown, evaluations: &mut u32) -> Vec<Interval> {
         let w0 = td.omega0_rad_s;
-        let (scan, spent) = full_scan(td, &self.thetas, &mut self.guesses, &self.settings);
+        let mut roots: Vec<f64> = (0..self.thetas.len()).map(|j| self.guess(j, w0)).collect();
+        let (scan, spent) = full_scan(td, &self.thetas, &mut roots, &self.settings);
         *evaluations += spent;
+        for (j, &root) in roots.iter().enumerate() {
+            self.store_root(j, root, w0);
+        }
         for (j, &m) in scan.margins.iter().enumerate() {
             self.observe(j, m, w0);
         }
@@ -663,8 +721,18 @@ impl Tracker {
             .iter()
             .map(|&(j, fm)| (j, fm, [w0; 2]))
             .collect();
-        // An edge continues an old one if the old one predicts it: it keeps
-        // the history that the extrapolation needs.
+        self.is_candidate.fill(false);
+        for &(j, _) in &scan.candidates {
+            self.is_candidate[j] = true;
+        }
+        for j in 0..self.thetas.len() {
+            self.update_reach(j);
+        }
+        // An edge continues the old one of its direction whose prediction is
+        // nearest to it inside its cell: it keeps the history that the
+        // extrapolation needs (an edge that moves more per ω0 than a short
+        // history predicts, as a narrow window's, would otherwise start
+        // afresh at every ω0).
         let old = std::mem::take(&mut self.edges);
         self.edges = scan
             .edges
@@ -673,7 +741,10 @@ impl Tracker {
                 let mut tracked = old
                     .iter()
                     .filter(|o| o.rising == e.rising)
-                    .find(|o| (o.predict(w0).0 - e.theta).abs() < 1e-4)
+                    .map(|o| (o, o.predict(w0).0))
+                    .filter(|&(_, p)| (e.lo..=e.hi).contains(&p))
+                    .min_by(|a, b| (a.1 - e.theta).abs().total_cmp(&(b.1 - e.theta).abs()))
+                    .map(|(o, _)| o)
                     .cloned()
                     .unwrap_or(TrackedEdge {
                         rising: e.rising,
@@ -681,7 +752,7 @@ impl Tracker {
                         hi: e.hi,
                         history: Vec::new(),
                         slopes: Vec::new(),
-                        guess: f64::NAN,
+                        roots: Vec::new(),
                     });
                 tracked.lo = e.lo;
                 tracked.hi = e.hi;
@@ -702,41 +773,146 @@ impl Tracker {
         }
         self.values[j] = m;
         self.at[j] = w0;
-        self.since[j] = 0.0;
+        self.update_reach(j);
     }
 
-    /// Evaluate grid point `j` again; a changed sign is a changed decision.
+    /// Evaluate grid point `j` again; a changed sign is marked in `flipped`,
+    /// for the decisions to be made again.
     fn refresh(&mut self, td: &Touchdown, j: usize, evaluations: &mut u32) -> Result<(), Changed> {
         let w0 = td.omega0_rad_s;
         if self.at[j] == w0 {
             return Ok(());
         }
-        let guess = self.guesses[j];
+        let guess = self.guess(j, w0);
         let s = td.margin(self.thetas[j], guess.is_finite().then_some(guess));
         *evaluations += 1;
-        if s.omega_i_rad_s.is_finite() {
-            self.guesses[j] = s.omega_i_rad_s;
-        }
+        self.fresh.push(j);
+        self.store_root(j, s.omega_i_rad_s, w0);
         let was_inside = self.values[j] > 0.0;
         self.observe(j, s.margin_j, w0);
-        if (s.margin_j > 0.0) != was_inside {
-            return Err(Changed);
-        }
+        self.flipped |= (s.margin_j > 0.0) != was_inside;
         Ok(())
     }
 
-    /// The stored value of grid point `j` surely has its sign at `ω0`.
-    fn sign_sure(&self, j: usize) -> bool {
-        let v = self.values[j];
-        // −∞ (a fall) is re-checked by the turn-by-turn refresh.
-        !v.is_finite() || v.abs() > self.rate * self.since[j]
+    /// The warm start of grid point `j`'s impact solve at `w0`: its last
+    /// root moved by its drift (NaN if none).
+    fn guess(&self, j: usize, w0: f64) -> f64 {
+        let moved = self.guesses[j] + self.drifts[j] * (w0 - self.guessed_at[j]);
+        if moved.is_finite() {
+            moved
+        } else {
+            self.guesses[j]
+        }
     }
 
-    /// The comparison of grid points `j` and `k` surely holds at `ω0`.
-    fn order_sure(&self, j: usize, k: usize) -> bool {
-        let (a, b) = (self.values[j], self.values[k]);
-        let drift = self.rate * (self.since[j] + self.since[k]);
-        !a.is_finite() || !b.is_finite() || (a - b).abs() > drift
+    /// Keep grid point `j`'s impact root found at `w0` (if any) and its drift.
+    fn store_root(&mut self, j: usize, root: f64, w0: f64) {
+        if !root.is_finite() {
+            return;
+        }
+        let dw = w0 - self.guessed_at[j];
+        self.drifts[j] = if dw != 0.0 {
+            (root - self.guesses[j]) / dw
+        } else {
+            f64::NAN
+        };
+        self.guesses[j] = root;
+        self.guessed_at[j] = w0;
+    }
+
+    /// Recompute the reaches of grid point `j`'s certificates (after its
+    /// value or the rate bound changed).
+    fn update_reach(&mut self, j: usize) {
+        let v = self.values[j];
+        // −∞ (a fall) is re-checked by the turn-by-turn refresh.
+        self.reach_sign[j] = if v.is_finite() {
+            or_none(v.abs() / self.rate)
+        } else {
+            f64::INFINITY
+        };
+        if j >= 1 {
+            self.reach_pair[j - 1] = self.pair_reach(j - 1);
+        }
+        self.reach_pair[j] = self.pair_reach(j);
+    }
+
+    /// The reach of the comparison of grid points `k` and `k + 1`, where
+    /// it decides the local-maximum pattern: a point inside the grid at or
+    /// below zero is compared with both neighbours.
+    fn pair_reach(&self, k: usize) -> f64 {
+        let n = self.thetas.len();
+        if k + 1 >= n {
+            return f64::INFINITY;
+        }
+        let (a, b) = (self.values[k], self.values[k + 1]);
+        let watched = |j: usize, v: f64| j >= 1 && j + 1 < n && v <= 0.0;
+        if !a.is_finite() || !b.is_finite() || !(watched(k, a) || watched(k + 1, b)) {
+            return f64::INFINITY;
+        }
+        or_none((a - b).abs() / self.rate)
+    }
+
+    /// Check every grid certificate at this `ω0`, refreshing each point
+    /// whose certificate no longer covers it, until none is left to refresh
+    /// and the rate bound is the one the reaches were computed with (`rate`
+    /// before any refresh of this `ω0`).
+    fn check_grid(
+        &mut self,
+        td: &Touchdown,
+        mut rate: f64,
+        evaluations: &mut u32,
+    ) -> Result<(), Changed> {
+        let w0 = td.omega0_rad_s;
+        let n = self.thetas.len();
+        loop {
+            if self.rate != rate {
+                rate = self.rate;
+                for j in 0..n {
+                    self.update_reach(j);
+                }
+            }
+            // `dist[j] = |ω0 − ω0'_j|`, with a 0 after the last point (whose
+            // comparison on the right has infinite reach).
+            for (d, &at) in self.dist.iter_mut().zip(&self.at) {
+                *d = (w0 - at).abs();
+            }
+            let mut from = 0;
+            while let Some(k) = self.first_expired(from) {
+                let (d0, d1) = (self.dist[k], self.dist[k + 1]);
+                if d0 > 0.0 && d0 >= self.reach_sign[k] {
+                    self.refresh(td, k, evaluations)?;
+                }
+                if d0 + d1 > 0.0 && d0 + d1 >= self.reach_pair[k] {
+                    self.refresh(td, k, evaluations)?;
+                    self.refresh(td, k + 1, evaluations)?;
+                    self.dist[k + 1] = 0.0;
+                }
+                self.dist[k] = 0.0;
+                // The comparison on the left of `k` moved with it.
+                from = k.saturating_sub(1);
+            }
+            if self.rate == rate {
+                return Ok(());
+            }
+        }
+    }
+
+    /// The first grid point from `from` on whose sign, or comparison with
+    /// its right neighbour, is no longer covered by its reach at the
+    /// distances `dist` (a comparison of two values of this `ω0` is exact).
+    fn first_expired(&self, from: usize) -> Option<usize> {
+        let n = self.thetas.len();
+        let dist = self.dist.get(from..=n)?;
+        let signs = self.reach_sign.get(from..n)?;
+        let pairs = self.reach_pair.get(from..n)?;
+        dist.windows(2)
+            .zip(signs.iter().zip(pairs))
+            .position(|(d, (&sign, &pair))| {
+                let both = d[0] + d[1];
+                // Without short circuits: the loop stays branch-free.
+                (d[0] > 0.0) & (d[0] >= sign) | (both > 0.0) & (both >= pair)
+            })
+            .map(|i| i + from)
     }
 
     /// The hidden maxima of candidate `k` at or below zero: each stays so
@@ -787,6 +963,75 @@ impl Tracker {
         Ok(())
     }
 
+    /// The full scan's decisions from the certified grid values at this
+    /// `ω0` (module docs): the sampled local maxima (a new one searched as
+    /// the full scan does, a kept one with its maxima), and the cell of each
+    /// edge, each taken by the one tracked edge of its direction predicted
+    /// inside it (`Changed` if none or more than one).
+    fn redecide(&mut self, td: &Touchdown, evaluations: &mut u32) -> Result<(), Changed> {
+        self.flipped = false;
+        let w0 = td.omega0_rad_s;
+        let n = self.thetas.len();
+        let t = &self.thetas;
+        let old = std::mem::take(&mut self.candidates);
+        let mut cells = Vec::new();
+        for j in 0..n - 1 {
+            let (in0, in1) = (self.values[j] > 0.0, self.values[j + 1] > 0.0);
+            if in0 != in1 {
+                cells.push((t[j], t[j + 1], in1));
+            }
+            if !is_candidate(&self.values, j) {
+                continue;
+            }
+            let candidate = match old.iter().find(|o| o.0 == j) {
+                Some(&kept) => kept,
+                None => {
+                    let guess = self.guesses[j];
+                    let spent = std::cell::Cell::new(0u32);
+                    let margin = |x: f64| {
+                        spent.set(spent.get() + 1);
+                        td.margin(x, guess.is_finite().then_some(guess)).margin_j
+                    };
+                    let m0 = self.values[j];
+                    let found = [(t[j - 1], t[j]), (t[j], t[j + 1])]
+                        .map(|(lo, hi)| search_half(&margin, lo, hi, m0).0);
+                    *evaluations += spent.get();
+                    (j, found, [w0; 2])
+                }
+            };
+            for found in candidate.1 {
+                if found > 0.0 {
+                    cells.push((t[j - 1], t[j + 1], true));
+                    cells.push((t[j - 1], t[j + 1], false));
+                }
+            }
+            self.candidates.push(candidate);
+        }
+        self.is_candidate.fill(false);
+        for &(j, _, _) in &self.candidates {
+            self.is_candidate[j] = true;
+        }
+        let predicted: Vec<f64> = self.edges.iter().map(|e| e.predict(w0).0).collect();
+        let mut taken = vec![false; self.edges.len()];
+        let mut edges = Vec::with_capacity(cells.len());
+        for (lo, hi, rising) in cells {
+            let mut inside = (0..self.edges.len()).filter(|&i| {
+                !taken[i] && self.edges[i].rising == rising && (lo..=hi).contains(&predicted[i])
+            });
+            let (Some(i), None) = (inside.next(), inside.next()) else {
+                return Err(Changed);
+            };
+            taken[i] = true;
+            let mut edge = self.edges[i].clone();
+            edge.lo = lo;
+            edge.hi = hi;
+            edges.push((predicted[i], edge));
+        }
+        edges.sort_by(|a, b| a.0.total_cmp(&b.0));
+        self.edges = edges.into_iter().map(|(_, e)| e).collect();
+        Ok(())
+    }
+
     /// The intervals at this `ω0` by continuation, or `Changed` if a
     /// decision of the last full scan may no longer hold.
     fn continue_to(
@@ -799,46 +1044,42 @@ impl Tracker {
         }
         let w0 = td.omega0_rad_s;
         let n = self.thetas.len();
-        for (since, &at) in self.since.iter_mut().zip(&self.at) {
-            *since = (w0 - at).abs();
-        }
-        // Grid signs, one point refreshed in turn whatever its margin.
-        self.refresh(td, self.cursor, evaluations)?;
-        self.cursor = (self.cursor + 1) % n;
-        for j in 0..n {
-            if !self.sign_sure(j) {
-                self.refresh(td, j, evaluations)?;
+        // Grid signs and comparisons, one point refreshed in turn whatever
+        // its margin.
+        let mut rate = self.rate;
+        let c = self.cursor;
+        self.fresh.clear();
+        self.flipped = false;
+        self.refresh(td, c, evaluations)?;
+        self.cursor = (c + 1) % n;
+        loop {
+            self.check_grid(td, rate, evaluations)?;
+            rate = self.rate;
+            // A grid sign, or the pattern of sampled local maxima at or
+            // below zero (which can change only next to a point refreshed
+            // at this `ω0`), changed: decide again.
+            let moved = self.fresh.iter().any(|&f| {
+                (f.saturating_sub(1)..(f + 2).min(n))
+                    .any(|j| is_candidate(&self.values, j) != self.is_candidate[j])
+            });
+            if self.flipped || moved {
+                self.redecide(td, evaluations)?;
             }
-        }
-        // The sampled local maxima at or below zero.
-        let mut k = 0;
-        for j in 1..n.saturating_sub(1) {
-            if self.values[j] > 0.0 || !self.values[j].is_finite() {
-                continue;
+            for k in 0..self.candidates.len() {
+                self.recheck_halves(td, k, evaluations)?;
             }
-            for nb in [j - 1, j + 1] {
-                if !self.order_sure(j, nb) {
-                    self.refresh(td, j, evaluations)?;
-                    self.refresh(td, nb, evaluations)?;
-                }
+            // A refresh there may have raised the rate bound or flipped a
+            // sign: check again.
+            if self.rate == rate && !self.flipped {
+                break;
             }
-            if is_candidate(&self.values, j) {
-                match self.candidates.get(k) {
-                    Some(&(cj, _, _)) if cj == j => self.recheck_halves(td, k, evaluations)?,
-                    _ => return Err(Changed),
-                }
-                k += 1;
-            }
-        }
-        if k != self.candidates.len() {
-            return Err(Changed);
         }
         // The edges.
         let tol = BAND_EDGE_TOL_RAD.max(self.settings.edge_tol_rad);
         let mut previous = f64::NEG_INFINITY;
         for e in &mut self.edges {
             let (predicted, slope) = e.predict(w0);
-            let mut last = e.guess;
+            let mut last = e.root_guess(w0);
             let mut f = |t: f64| {
                 *evaluations += 1;
                 let s = td.margin(t, last.is_finite().then_some(last));
@@ -853,7 +1094,9 @@ impl Tracker {
                 return Err(Changed);
             }
             previous = theta;
-            e.guess = last;
+            if last.is_finite() {
+                push_last(&mut e.roots, (w0, last), 3);
+            }
             e.record(w0, theta, slope);
         }
         let (lo, hi) = (self.thetas[0], self.thetas[n - 1]);
@@ -957,4 +1200,41 @@ fn refine(
         x = next;
     }
     None
+}
+
+/// A reach that cannot be told (NaN: a zero margin under a zero rate bound)
+/// is none.
+fn or_none(reach: f64) -> f64 {
+    if reach.is_nan() {
+        f64::NEG_INFINITY
+    } else {
+        reach
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::extrapolate;
+
+    /// The edge predictor is exact on polynomials of its degree: a quadratic
+    /// from three points, a line from two, a constant from one (to rounding:
+    /// values of order 1, differences of order 0.01, so 1e-12 is some 10³
+    /// ulps of room); with more than three points it uses the last three,
+    /// and without any it says so with NaN.
+    #[test]
+    fn extrapolation_is_exact_on_its_degree_and_uses_the_last_points() {
+        let quadratic = |x: f64| 0.3 - 0.02 * x + 0.001 * x * x;
+        let at = |xs: &[f64]| xs.iter().map(|&x| (x, quadratic(x))).collect::<Vec<_>>();
+        let three = at(&[10.0, 10.01, 10.02]);
+        assert!((extrapolate(&three, 10.03) - quadratic(10.03)).abs() < 1e-12);
+        let line = |x: f64| 1.0 + 0.5 * x;
+        let two = [(2.0, line(2.0)), (2.5, line(2.5))];
+        assert!((extrapolate(&two, 3.1) - line(3.1)).abs() < 1e-12);
+        assert_eq!(extrapolate(&[(1.0, 4.0)], 7.0), 4.0);
+        assert!(extrapolate(&[], 1.0).is_nan());
+        // A first point off the quadratic is not used.
+        let mut four = vec![(9.99, 100.0)];
+        four.extend(three);
+        assert!((extrapolate(&four, 10.03) - quadratic(10.03)).abs() < 1e-12);
+    }
 }
