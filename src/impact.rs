@@ -147,9 +147,14 @@ impl Frame {
     /// `cos θi` at the impact root `omega_i` of `input` (whose frame this
     /// is), as [`Frame::sin_cos`] gives it.
     pub(crate) fn cos_theta_i(&self, input: &ImpactInput, omega_i: f64) -> f64 {
-        let turn = (input.omega0_rad_s + 2.0 * omega_i) * input.impact_duration_s / 4.0;
-        self.sin_cos(turn, theta_i(input, omega_i)).1
+        self.sin_cos(theta_i_turn(input, omega_i), theta_i(input, omega_i))
+            .1
     }
+}
+
+/// `θi − φ = (ω0 + 2ωi) Δt / 4`: the turn from the frame's angle to `θi`.
+fn theta_i_turn(input: &ImpactInput, omega_i: f64) -> f64 {
+    (input.omega0_rad_s + 2.0 * omega_i) * input.impact_duration_s / 4.0
 }
 
 fn trial(input: &ImpactInput, frame: &Frame, omega_i: f64) -> Trial {
@@ -166,7 +171,7 @@ fn trial(input: &ImpactInput, frame: &Frame, omega_i: f64) -> Trial {
     } = *input;
     let theta_i = th0 + (w0 + omega_i) * dt / 2.0;
     let theta_avg = th0 + (w0 + omega_i) * dt / 4.0;
-    let (si, ci) = frame.sin_cos((w0 + 2.0 * omega_i) * dt / 4.0, theta_i);
+    let (si, ci) = frame.sin_cos(theta_i_turn(input, omega_i), theta_i);
     let (sa, ca) = frame.sin_cos(omega_i * dt / 4.0, theta_avg);
     // Feet stop (docs/model.md).
     let vx_i = -omega_i * r * ci;

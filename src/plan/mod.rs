@@ -712,7 +712,7 @@ pub fn failure_split_at(
         .split(c.h)
 }
 
-/// [`outcomes_at`] for several leans (at most 64) at one body
+/// [`outcomes_at`] for several leans at one body
 /// configuration `(Icm, H)`, by the planner's path (each sample's perturbed
 /// body computed once and shared by every lean): the same outcomes bit for
 /// bit.
