@@ -445,21 +445,200 @@ fn newton_error_bound(
 
 /// A cold solve (from the rigid-body estimate, whose `cos(ω0 Δt / 4)` is
 /// `quarter_turn_cos`) that may stop before converging: after each Newton
-/// step, `decide(next, bound)` is asked for an answer, given that the root
-/// the full solve would return lies within `bound` (rad/s) of the iterate
-/// `next` ([`newton_error_bound`]); `Ok` with its answer, or `Err` with the
-/// root of [`post_impact_state_with`] without a guess, bit for bit.
+/// step, `decide(frame, next, bound, first)` is asked for an answer, given
+/// that the root the full solve would return lies within `bound` (rad/s) of
+/// the iterate `next` ([`newton_error_bound`]); `first` is the solve's first
+/// trial when `next` is the first iterate (for [`FirstTrial::neighbourhood`]).
+/// `Ok` with its answer, or `Err` with the root of
+/// [`post_impact_state_with`] without a guess, bit for bit.
 pub(crate) fn cold_root_or<R>(
     input: &ImpactInput,
     quarter_turn_cos: f64,
-    mut decide: impl FnMut(&Frame, f64, f64) -> Option<R>,
+    mut decide: impl FnMut(&Frame, f64, f64, Option<&FirstTrial>) -> Option<R>,
 ) -> Result<R, Option<f64>> {
     let frame = Frame::new(input);
     let guess = estimate_with(input, &frame, quarter_turn_cos);
     newton(input, &frame, guess, |t, from, step, next, iterations| {
         let bound = newton_error_bound(input, t, from, step, iterations, guess)?;
-        decide(&frame, next, bound)
+        let first = (iterations == 1).then(|| FirstTrial {
+            from,
+            residual: t.residual,
+            slope: t.slope,
+            impulses: t.jx.abs() + t.jy.abs(),
+            step,
+        });
+        decide(&frame, next, bound, first.as_ref())
     })
+}
+
+/// The first trial of a cold solve, at the rigid-body estimate: what
+/// [`FirstTrial::neighbourhood`] needs to bound the solve of another lean of the
+/// same touchdown without running it.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct FirstTrial {
+    /// Where the trial was evaluated: the estimate `ê` (rad/s).
+    from: f64,
+    /// `f(ê)` (N m s).
+    residual: f64,
+    /// `f'(ê)` (kg m²).
+    slope: f64,
+    /// `|Jx| + |Jy|` at `ê` (N s).
+    impulses: f64,
+    /// The Newton step taken, `f(ê)/f'(ê)` as computed (rad/s).
+    step: f64,
+}
+
+/// The largest change of lean (rad) that [`FirstTrial::neighbourhood`]'s
+/// bound covers: farther leans are solved on their own.
+pub(crate) const NEIGHBOUR_MAX_TURN: f64 = 1e-3;
+
+impl FirstTrial {
+    /// What bounds the cold solves of leans near this one's, for
+    /// [`Neighbourhood::bound`]: every part that does not depend on the
+    /// change of lean, for changes up to [`NEIGHBOUR_MAX_TURN`]. `input` is
+    /// the touchdown this trial was run for (its lean is not read).
+    pub(crate) fn neighbourhood(&self, input: &ImpactInput) -> Neighbourhood {
+        let ImpactInput {
+            mass_kg: m,
+            icm_kg_m2: icm,
+            r_m: r,
+            gravity_m_s2: g,
+            impact_duration_s: dt,
+            vx0_m_s: vx0,
+            vy0_m_s: vy0,
+            omega0_rad_s: w0,
+            ..
+        } = *input;
+        let FirstTrial {
+            from,
+            residual,
+            slope,
+            impulses,
+            step,
+        } = *self;
+        let q = dt / 4.0;
+        // Rounding of each lean's trial, as in `newton_error_bound`.
+        let magnitude = icm * (from.abs() + w0.abs()) + r * impulses;
+        let slope_err = 2e-13 * (icm + m * r * r * (2.0 + from.abs() * dt) + r * impulses * dt);
+        // The estimate's denominator, bounded below
+        // (cos(ω0 Δt/4) ≥ 1 − (ω0 Δt/4)²/2).
+        let qt = w0 * q;
+        let denominator = icm + m * r * r * (1.0 - 0.5 * qt * qt);
+        let estimate_rate = m * r * (vx0.abs() + (g * dt - vy0).abs()) / denominator;
+        let estimate_floor = 1e-13 * (1.0 + from.abs());
+        let omega =
+            from.abs() + estimate_rate * NEIGHBOUR_MAX_TURN + estimate_floor + 2.0 * CUT_SHORT_STEP;
+        let impulse_bound = m * (2.0 * omega * r + vx0.abs() + vy0.abs() + g * dt);
+        let f2 = r
+            * (2.0 * m * r * (dt + omega * dt * dt / 4.0)
+                + 4.0 * m * r * (1.0 + omega * dt / 2.0) * q
+                + impulse_bound * q * q);
+        let residual_hi = residual.abs() + 2e-13 * magnitude;
+        let valid = denominator > 0.0 && slope - slope_err > 0.0;
+        Neighbourhood {
+            estimate_rate: if valid { estimate_rate } else { f64::NAN },
+            estimate_floor,
+            f2,
+            a: r * (m * omega * r + impulse_bound),
+            b: r * (4.0 * m * r * (1.0 + omega * dt / 2.0)
+                + (2.0 * m * omega * r + impulse_bound) * q),
+            slope_hi: slope.abs() + slope_err,
+            slope_lo: slope - slope_err,
+            residual_hi,
+            eta: residual_hi / (slope - slope_err),
+            floor: 1e-13 * step.abs() + 1e-9 * (1.0 + from.abs()),
+            magnitude,
+        }
+    }
+}
+
+/// The parts of [`Neighbourhood::bound`] that do not depend on the change
+/// of lean ([`FirstTrial::neighbourhood`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Neighbourhood {
+    /// `E`: how fast the estimate moves with the lean (rad/s per rad);
+    /// NaN when the bound cannot be had.
+    estimate_rate: f64,
+    /// The estimates' rounding (rad/s).
+    estimate_floor: f64,
+    /// `F2`, `A`, `B` (below) on `|ω| ≤ Ω`.
+    f2: f64,
+    a: f64,
+    b: f64,
+    /// `|S|` and `S`, rounding allowed for, above and below.
+    slope_hi: f64,
+    slope_lo: f64,
+    /// `|R|`, rounding allowed for (both leans' trials).
+    residual_hi: f64,
+    /// The old step's true size, at most.
+    eta: f64,
+    /// The old iterate's rounding and the final root's own error (rad/s).
+    floor: f64,
+    /// The magnitudes that enter the residual (for its rounding).
+    magnitude: f64,
+}
+
+impl Neighbourhood {
+    /// How far the root that the cold solve of the lean `θ0 + delta`
+    /// returns can lie from the first iterate `ê − R/S` of the cold solve at
+    /// `θ0` (whose first trial, at its estimate `ê`, gave this
+    /// neighbourhood), the touchdown otherwise the same; `None` when the
+    /// bound below does not hold. No trial at the new lean is run
+    /// (docs/model.md §6.7).
+    ///
+    /// The new solve starts at its own estimate `ê'`, and its first trial
+    /// has residual `R'` and slope `S'`. All three differ from the old ones
+    /// by at most what the lean can move them (all are smooth in `θ0`, which
+    /// enters only through `θavg` and `θi`, each shifted by `δ`):
+    /// - `|ê' − ê| ≤ E δ`, with `E = m r (|vx0| + |g Δt − vy0|) / (Icm + m r² cos(ω0 Δt/4))`
+    ///   from the estimate's closed form;
+    /// - `|S' − S| ≤ F2 |ê' − ê| + B δ`;
+    /// - `|R' − R| ≤ (|S| + |S' − S|) |ê' − ê| + A δ`.
+    ///
+    /// Here `F2` bounds `|f''|` (as in [`newton_error_bound`]);
+    /// `A = r (m Ω r + J)` bounds
+    /// `|∂f/∂θ0| = r |m ω r sin(θi − θavg) + Jy cos θavg − Jx sin θavg|`;
+    /// `B = r (4 m r (1 + Ω Δt/2) + (2 m Ω r + J) Δt/4)` bounds
+    /// `|∂f'/∂θ0|`, term by term from [`trial`]'s slope; and
+    /// `J = m (2 Ω r + |vx0| + |vy0| + g Δt)` bounds `|Jx| + |Jy|`. All of
+    /// these hold for every `θ0` and every `|ω| ≤ Ω`, where
+    /// `Ω = |ê| + E δmax + 1` contains both estimates and the new solve's
+    /// Kantorovich interval (`η' ≤ 0.5`).
+    ///
+    /// With `η' ≤ (|R| + |R' − R|) / (S − |S' − S|)`, Kantorovich's
+    /// conditions of [`newton_error_bound`] (`h' = F2 η' / S' ≤ 0.1`,
+    /// `η' ≤ 0.5`, one trial) then hold at the new lean as well. So its
+    /// solve ends at the root `ω*'` within `2.5 F2 η'² / S'` of its own first
+    /// iterate `ê' − R'/S'`. That iterate lies within
+    /// `|ê' − ê| + (|R' − R| + η |S' − S|) / S'` of the old one's exact
+    /// value. Rounding is covered as in [`newton_error_bound`], for each
+    /// lean's trial.
+    pub(crate) fn bound(&self, delta: f64) -> Option<f64> {
+        // The lean's shift, allowing for the rounding of its subtraction.
+        let delta = delta.abs() * (1.0 + 1e-15) + 1e-16;
+        if delta.is_nan() || delta > NEIGHBOUR_MAX_TURN {
+            return None;
+        }
+        let de = self.estimate_rate * delta + self.estimate_floor;
+        let ds = self.f2 * de + self.b * delta;
+        let dr = (self.slope_hi + ds) * de + self.a * delta;
+        let slope_lo = self.slope_lo - ds;
+        if slope_lo.is_nan() || slope_lo <= 0.0 {
+            return None;
+        }
+        let inv = 1.0 / slope_lo;
+        let eta_new = (self.residual_hi + dr) * inv;
+        let h = self.f2 * eta_new * inv;
+        if !(eta_new <= CUT_SHORT_STEP && h <= CUT_SHORT_H) {
+            return None;
+        }
+        let bound = de
+            + (dr + self.eta * ds + 2e-13 * self.magnitude) * inv
+            + 2.5 * self.f2 * eta_new * eta_new * inv
+            + self.floor
+            + 1e-9 * eta_new;
+        bound.is_finite().then_some(bound)
+    }
 }
 
 /// `θi = θ0 + (ω0 + ωi) Δt / 2` (paper, after eq. 3), as the solves return it.

@@ -143,6 +143,47 @@ impl Outcome {
     }
 }
 
+/// The verdict of [`Touchdown::outcome`] from the slacks `s` and margin `m`
+/// at an iterate, each within `tol` of its value at the full solve's root;
+/// `None` when they cannot tell.
+fn judge_outcome(s: &Slacks, m: f64, tol: f64) -> Option<Outcome> {
+    if m > tol {
+        Some(Outcome::Stuck)
+    } else if m < -tol && (s.stop - s.other).abs() > 2.0 * tol {
+        Some(Outcome::Falls {
+            backward: s.falls_backward(),
+        })
+    } else {
+        None
+    }
+}
+
+/// Where a cut-short solve stands when it is offered an answer.
+#[derive(Clone, Copy)]
+struct Iterate<'a> {
+    theta_i: f64,
+    omega_i: f64,
+    /// The solve's first trial, when this is its first iterate.
+    first: Option<&'a impact::FirstTrial>,
+}
+
+/// What the solve of one lean, decided at its first iterate, leaves for
+/// judging a neighbouring lean of the same touchdown
+/// ([`Touchdown::outcome_near`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Anchor {
+    theta0_rad: f64,
+    first: impact::FirstTrial,
+    /// What bounds the solves of neighbouring leans, once asked for.
+    near: Option<impact::Neighbourhood>,
+    /// The first iterate and its post-impact lean.
+    omega_i: f64,
+    theta_i: f64,
+    /// The slacks and margin there.
+    slacks: Slacks,
+    margin: f64,
+}
+
 /// A margin evaluation on the hot path of the window search.
 #[derive(Debug, Clone, Copy)]
 pub struct MarginSample {
@@ -360,7 +401,7 @@ impl Touchdown {
             return false;
         }
         let input = self.impact_input(theta0_rad);
-        let judge = |_: &Slacks, m: f64, tol: f64| (m.abs() > tol).then_some(m > 0.0);
+        let judge = |_: &Slacks, m: f64, tol: f64, _: Iterate| (m.abs() > tol).then_some(m > 0.0);
         match self.cut_short(&input, judge) {
             Ok(verdict) => verdict,
             Err(root) => self.sample(&input, root).margin_j > 0.0,
@@ -377,21 +418,89 @@ impl Touchdown {
             return self.outcome_full(theta0_rad);
         }
         let input = self.impact_input(theta0_rad);
-        let judge = |s: &Slacks, m: f64, tol: f64| {
-            if m > tol {
-                Some(Outcome::Stuck)
-            } else if m < -tol && (s.stop - s.other).abs() > 2.0 * tol {
-                Some(Outcome::Falls {
-                    backward: s.falls_backward(),
-                })
-            } else {
-                None
-            }
-        };
+        let judge = |s: &Slacks, m: f64, tol: f64, _: Iterate| judge_outcome(s, m, tol);
         match self.cut_short(&input, judge) {
             Ok(outcome) => outcome,
             Err(root) => self.outcome_of_root(&input, root),
         }
+    }
+
+    /// [`Touchdown::outcome`], with what its solve leaves for judging a
+    /// neighbouring lean of this touchdown ([`Touchdown::outcome_near`])
+    /// when it was decided at its first iterate.
+    pub(crate) fn outcome_anchored(&self, theta0_rad: f64) -> (Outcome, Option<Anchor>) {
+        if !(self.finite && theta0_rad.abs() < FRAC_PI_2) {
+            return (self.outcome_full(theta0_rad), None);
+        }
+        let input = self.impact_input(theta0_rad);
+        let judge = |s: &Slacks, m: f64, tol: f64, at: Iterate| {
+            let outcome = judge_outcome(s, m, tol)?;
+            let anchor = at.first.map(|first| Anchor {
+                theta0_rad,
+                first: *first,
+                near: None,
+                omega_i: at.omega_i,
+                theta_i: at.theta_i,
+                slacks: *s,
+                margin: m,
+            });
+            Some((outcome, anchor))
+        };
+        match self.cut_short(&input, judge) {
+            Ok(decided) => decided,
+            Err(root) => (self.outcome_of_root(&input, root), None),
+        }
+    }
+
+    /// [`Touchdown::outcome`] at `θ0`, judged without an impact trial from
+    /// the first iterate of a neighbouring lean's solve (`anchor`, of this
+    /// touchdown), or `None` when that cannot decide; exactly
+    /// [`Touchdown::outcome_full`] when `Some` (docs/model.md §6.7).
+    ///
+    /// [`impact::Neighbourhood::bound`] bounds by `d` how far the root of
+    /// `θ0`'s own solve lies from the anchor's iterate `ω`. The post-impact
+    /// lean at that root lies within `|δ| + d Δt/2` of the anchor's `θi`
+    /// (`δ` the change of lean), so each slack at the root lies within
+    /// `Ia (|ω| + d) d + m g (r + dt + dh) (|δ| + d Δt/2)` of the anchor's
+    /// (the Lipschitz constants of [`Touchdown::balances`]), plus the same
+    /// rounding allowance; the verdict is then the anchor's slacks judged
+    /// against that bound, as [`Touchdown::outcome`] judges its own.
+    pub(crate) fn outcome_near(&self, anchor: &mut Anchor, theta0_rad: f64) -> Option<Outcome> {
+        if !(self.finite && theta0_rad.abs() < FRAC_PI_2) {
+            return None;
+        }
+        let input = self.impact_input(anchor.theta0_rad);
+        let delta = theta0_rad - anchor.theta0_rad;
+        let first = anchor.first;
+        let d = anchor
+            .near
+            .get_or_insert_with(|| first.neighbourhood(&input))
+            .bound(delta)?;
+        let theta_i = anchor.theta_i.abs().max((anchor.theta_i + delta).abs());
+        let tol = self.allowance(&input, theta_i, anchor.omega_i, d)?
+            + self.body.weight_n * self.feet() * delta.abs();
+        judge_outcome(&anchor.slacks, anchor.margin, tol)
+    }
+
+    /// `r + dt + dh` (m): the reach of the ankle torque's energy terms.
+    fn feet(&self) -> f64 {
+        self.body.r_m + self.body.toe_m + self.body.heel_m
+    }
+
+    /// The bound on how far the slacks at a root within `d` of `ω` can lie
+    /// from those at `(θi, ω)` (`|θi|` the largest lean in question), with
+    /// the rounding allowance ([`Touchdown::balances`]); `None` when the
+    /// segment may contain `ω = 0` or leave `|θi| < π/2`.
+    fn allowance(&self, input: &ImpactInput, theta_i: f64, omega_i: f64, d: f64) -> Option<f64> {
+        let half_dt = input.impact_duration_s / 2.0;
+        if omega_i.abs() <= d || theta_i.abs() + d * half_dt + 1e-12 >= FRAC_PI_2 {
+            return None;
+        }
+        let b = &self.body;
+        let feet = self.feet();
+        let lipschitz = b.ia_kg_m2 * (omega_i.abs() + d) + b.weight_n * feet * half_dt;
+        let energies = b.kinetic(omega_i.abs() + d) + b.weight_n * feet * (theta_i.abs() + 4.0);
+        Some(lipschitz * d + 1e-12 * energies)
     }
 
     /// How the landing at `θ0` ends, from the full evaluation (the
@@ -454,18 +563,16 @@ impl Touchdown {
     fn cut_short<R>(
         &self,
         input: &ImpactInput,
-        judge: impl Fn(&Slacks, f64, f64) -> Option<R>,
+        judge: impl Fn(&Slacks, f64, f64, Iterate) -> Option<R>,
     ) -> Result<R, Option<f64>> {
-        let half_dt = input.impact_duration_s / 2.0;
         let b = &self.body;
-        let decide = |frame: &impact::Frame, omega_i: f64, d: f64| -> Option<R> {
-            if omega_i.abs() <= d {
-                return None;
-            }
+        let decide = |frame: &impact::Frame,
+                      omega_i: f64,
+                      d: f64,
+                      first: Option<&impact::FirstTrial>|
+         -> Option<R> {
             let theta_i = impact::theta_i(input, omega_i);
-            if theta_i.abs() + d * half_dt + 1e-12 >= FRAC_PI_2 {
-                return None;
-            }
+            let tol = self.allowance(input, theta_i, omega_i, d)?;
             // cos θi turned from the solve's frame: within a few units in
             // the last place of θi.cos(), far inside the rounding allowance.
             let cos_theta_i = frame.cos_theta_i(input, omega_i);
@@ -474,10 +581,12 @@ impl Touchdown {
             if !m.is_finite() {
                 return None;
             }
-            let feet = b.r_m + b.toe_m + b.heel_m;
-            let lipschitz = b.ia_kg_m2 * (omega_i.abs() + d) + b.weight_n * feet * half_dt;
-            let energies = b.kinetic(omega_i.abs() + d) + b.weight_n * feet * (theta_i.abs() + 4.0);
-            judge(&s, m, lipschitz * d + 1e-12 * energies)
+            let at = Iterate {
+                theta_i,
+                omega_i,
+                first,
+            };
+            judge(&s, m, tol, at)
         };
         impact::cold_root_or(input, self.quarter_turn_cos, decide)
     }
@@ -553,6 +662,84 @@ mod tests {
     /// margin is within any error bound of 0 and the early verdict must
     /// defer to the full solve), and likewise around every switch of a
     /// fall's direction.
+    /// `outcome_near` (a lean judged from a neighbouring lean's first
+    /// iterate, without a trial of its own) is `outcome_full` whenever it
+    /// answers, on the states of `balances_is_the_sign_of_the_margin`
+    /// (which include leans 1e-15…1e-2 rad from every window edge), each
+    /// judged from an anchor 1e-15…2e-3 rad away on either side: across an
+    /// edge, the bound must make it defer. It must also answer for most
+    /// states at small distances, or the planner gains nothing.
+    #[test]
+    fn outcome_near_is_outcome_full() {
+        let offsets = [1e-15, 1e-12, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 3e-4, 1e-3, 2e-3];
+        let mut tried = [0u32; 10];
+        let mut answered = [0u32; 10];
+        for name in ["paper-single", "paper-double"] {
+            let problem = Problem::builtin(name).expect("built in");
+            let (lo, hi) = problem.omega0_range();
+            for rule in [BalanceRule::Capture, BalanceRule::Paper] {
+                for k in 0..=6 {
+                    let w0 = lo + (hi - lo) * f64::from(k) / 6.0;
+                    let icm = problem.dismount.angular_momentum_kg_m2_s / w0;
+                    for (dvx, dvy) in [(0.0, 0.0), (0.3, -0.4)] {
+                        let d = &problem.dismount;
+                        let td = Touchdown::with_dismount(
+                            &problem,
+                            rule,
+                            icm,
+                            w0,
+                            d.vx0_m_s + dvx,
+                            d.vy0_m_s + dvy,
+                        );
+                        let mut thetas: Vec<f64> =
+                            (-150..=150).map(|j| f64::from(j) * 0.01).collect();
+                        for iv in window(&td, &WindowSettings::default()).intervals {
+                            for edge in [iv.theta0_min_rad, iv.theta0_max_rad] {
+                                for e in -15..=-2 {
+                                    let dist = 10f64.powi(e);
+                                    thetas.extend([edge - dist, edge + dist]);
+                                }
+                                thetas.push(edge);
+                            }
+                        }
+                        for (j, t) in thetas.into_iter().enumerate() {
+                            let full = td.outcome_full(t);
+                            for (i, off) in offsets.iter().enumerate() {
+                                let from = if (i + j) % 2 == 0 { t - off } else { t + off };
+                                let (_, anchor) = td.outcome_anchored(from);
+                                let Some(mut anchor) = anchor else { continue };
+                                tried[i] += 1;
+                                if let Some(o) = td.outcome_near(&mut anchor, t) {
+                                    assert_eq!(
+                                        o, full,
+                                        "{name} {rule:?} ω0 {w0} θ0 {t} from {from}"
+                                    );
+                                    answered[i] += 1;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        // The loops ran (2 problems × 2 rules × 7 ω0 × 2 velocities × ~400
+        // leans), and up to 1e-5 rad apart nearly every anchored lean is
+        // answered (the undecided are those within the bound of an edge).
+        for i in 0..offsets.len() {
+            assert!(tried[i] > 10_000, "{:?}", tried);
+            if offsets[i] <= 1e-5 {
+                assert!(
+                    f64::from(answered[i]) > 0.9 * f64::from(tried[i]),
+                    "{} of {} at {}",
+                    answered[i],
+                    tried[i],
+                    offsets[i]
+                );
+            }
+        }
+        eprintln!("tried {tried:?}\nanswered {answered:?}");
+    }
+
     #[test]
     fn balances_is_the_sign_of_the_margin() {
         let mut states = 0u32;

@@ -474,7 +474,8 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
     // The polish runs beside the figures of the candidates so far (every
     // candidate's figures are computed once; stick probability where
     // evaluated), then the polished point's are added.
-    let (polished, mut figures) = rayon::join(
+    // The Pareto front runs beside both (it needs only the windows).
+    let (polished, (mut figures, pareto)) = rayon::join(
         || {
             start.map(|(j, _)| {
                 let out = cands.outcomes[j].clone().unwrap_or_default();
@@ -482,11 +483,16 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
             })
         },
         || {
-            cands
-                .choices
-                .par_iter()
-                .map(|&c| model.target(c, settings.seed))
-                .collect::<Vec<Option<Target>>>()
+            rayon::join(
+                || {
+                    cands
+                        .choices
+                        .par_iter()
+                        .map(|&c| model.target(c, settings.seed))
+                        .collect::<Vec<Option<Target>>>()
+                },
+                || pareto(&model),
+            )
         },
     );
     if let Some((c, out)) = polished {
@@ -604,7 +610,7 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
         uncertainty: problem.uncertainty,
         targets,
         baseline,
-        pareto: pareto(&model),
+        pareto,
     }
 }
 

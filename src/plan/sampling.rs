@@ -301,16 +301,31 @@ impl<'p> Perturbed<'p> {
         u: &[[f64; 5]],
     ) -> Vec<Vec<Outcome>> {
         let n = leans.len();
+        // The leans in increasing order, so that each is judged from its
+        // nearest neighbour's solve where it can be (`outcome_near`).
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by(|&a, &b| leans[a].total_cmp(&leans[b]));
         let flat: Vec<Vec<Outcome>> = u
             .par_chunks(CHUNK)
             .map(|chunk| {
-                let mut out = Vec::with_capacity(chunk.len() * n);
-                for u in chunk {
-                    match self.configure(icm, h, u) {
-                        Some((td, shift)) => {
-                            out.extend(leans.iter().map(|&t| td.outcome(t + shift)))
+                let mut out = vec![Outcome::Undefined; chunk.len() * n];
+                for (u, row) in chunk.iter().zip(out.chunks_mut(n.max(1))) {
+                    if let Some((td, shift)) = self.configure(icm, h, u) {
+                        let mut anchor = None;
+                        for &j in &order {
+                            let theta0 = leans[j] + shift;
+                            let near = anchor.as_mut().and_then(|a| td.outcome_near(a, theta0));
+                            row[j] = near.unwrap_or_else(|| {
+                                if n == 1 {
+                                    return td.outcome(theta0);
+                                }
+                                let (o, a) = td.outcome_anchored(theta0);
+                                if a.is_some() {
+                                    anchor = a;
+                                }
+                                o
+                            });
                         }
-                        None => out.extend(std::iter::repeat_n(Outcome::Undefined, n)),
                     }
                 }
                 out

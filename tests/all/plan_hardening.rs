@@ -262,7 +262,9 @@ fn random_problems_conic_and_sampled_radius_agree() {
 /// nonlinear model. On both paper problems (10⁵ samples, the default) and
 /// four random ones: every reported target's and the baseline's stick
 /// probability equals the brute-force count exactly, and the cached path
-/// gives the same outcome vector as brute force at several leans.
+/// gives the same outcome vector as brute force at several leans, spread
+/// over the window and within 1e-9…5e-4 rad of each other (where most
+/// samples are judged from a neighbouring lean's solve, docs/model.md §6.8).
 #[test]
 fn cached_monte_carlo_counts_equal_brute_force() {
     let mut problems = vec![paper("paper-single"), paper("paper-double")];
@@ -286,9 +288,13 @@ fn cached_monte_carlo_counts_equal_brute_force() {
                 "{}: {t:?}",
                 p.name
             );
-            let leans: Vec<f64> = (-2..=2)
+            // Spread over the window, and close together (within
+            // `outcome_near`'s reach, where a lean is judged from its
+            // neighbour's solve).
+            let mut leans: Vec<f64> = (-2..=2)
                 .map(|j| t.theta0_rad + 0.3 * j as f64 * t.margin_rad)
                 .collect();
+            leans.extend([1e-9, -1e-6, 1e-5, -1e-4, 5e-4].map(|d| t.theta0_rad + d));
             let cached = outcomes_at_leans(
                 p,
                 &s,
