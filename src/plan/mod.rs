@@ -518,21 +518,23 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
     let order = (0..own.len())
         .filter(|&j| own[j].0 != Objective::StickProbability)
         .chain((0..own.len()).filter(|&j| own[j].0 == Objective::StickProbability));
+    // Every candidate's figures with its stick probability where
+    // evaluated (kept current as the loop below evaluates more).
+    let score_of = |k: usize, cands: &Candidates| -> Option<Target> {
+        figures[k].clone().map(|t| match &cands.outcomes[k] {
+            Some(out) => with_outcomes(t, out),
+            None => t,
+        })
+    };
+    let mut scored: Vec<Option<Target>> = (0..figures.len())
+        .into_par_iter()
+        .map(|k| score_of(k, &cands))
+        .collect();
     for j in order.collect::<Vec<_>>() {
         let (o, ks) = &own[j];
         if ks.is_empty() {
             continue;
         }
-        // Every candidate's figures with its stick probability where
-        // evaluated, once per objective (evaluations below add to them).
-        let scored: Vec<Option<Target>> = (0..figures.len())
-            .map(|k| {
-                figures[k].clone().map(|t| match &cands.outcomes[k] {
-                    Some(out) => with_outcomes(t, out),
-                    None => t,
-                })
-            })
-            .collect();
         let eligible = |k: &usize| {
             figures[*k].is_some()
                 && (*o != Objective::StickProbability || cands.outcomes[*k].is_some())
@@ -554,21 +556,31 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
                 _ => Some(k),
             });
         if let Some(k) = best {
-            cands.evaluate(&model, &[k], &samples);
+            if cands.outcomes[k].is_none() {
+                cands.evaluate(&model, &[k], &samples);
+                scored[k] = score_of(k, &cands);
+            }
             chosen_k[j] = Some(k);
         }
     }
     // The failure split of each target (and the baseline), once per
     // distinct candidate.
-    let mut splits: Vec<(usize, FailureSplit)> = Vec::new();
-    let mut split_of = |k: usize| -> FailureSplit {
-        if let Some((_, s)) = splits.iter().find(|(j, _)| *j == k) {
-            return s.clone();
-        }
-        let out = cands.outcomes[k].as_deref().unwrap_or(&[]);
-        let s = model.failure_split(cands.choices[k], out, &samples);
-        splits.push((k, s.clone()));
-        s
+    let mut distinct: Vec<usize> = chosen_k.iter().flatten().copied().chain(baseline).collect();
+    distinct.sort_unstable();
+    distinct.dedup();
+    let splits: Vec<(usize, FailureSplit)> = distinct
+        .into_par_iter()
+        .map(|k| {
+            let out = cands.outcomes[k].as_deref().unwrap_or(&[]);
+            (k, model.failure_split(cands.choices[k], out, &samples))
+        })
+        .collect();
+    let split_of = |k: usize| -> FailureSplit {
+        splits
+            .iter()
+            .find(|(j, _)| *j == k)
+            .map(|(_, s)| s.clone())
+            .unwrap_or_else(|| FailureSplit::empty(cands.choices[k].h))
     };
     let mut targets: Vec<Target> = Vec::new();
     for (j, k) in chosen_k.iter().enumerate() {

@@ -146,6 +146,13 @@ fn normal_pair(first: u64, second: u64) -> (f64, f64) {
 /// Samples per rayon task.
 const CHUNK: usize = 2048;
 
+/// Samples per rayon task for a run of `n`: [`CHUNK`], smaller for short
+/// runs (the polish's screens) so that both cores stay busy to the end,
+/// down to 256.
+fn chunk_for(n: usize) -> usize {
+    (n / 16).clamp(256, CHUNK)
+}
+
 /// The model under perturbation, for one problem.
 pub(super) struct Perturbed<'p> {
     pub(super) problem: &'p Problem,
@@ -305,39 +312,44 @@ impl<'p> Perturbed<'p> {
         // nearest neighbour's solve where it can be (`outcome_near`).
         let mut order: Vec<usize> = (0..n).collect();
         order.sort_by(|&a, &b| leans[a].total_cmp(&leans[b]));
-        let flat: Vec<Vec<Outcome>> = u
-            .par_chunks(CHUNK)
-            .map(|chunk| {
-                let mut out = vec![Outcome::Undefined; chunk.len() * n];
-                for (u, row) in chunk.iter().zip(out.chunks_mut(n.max(1))) {
-                    if let Some((td, shift)) = self.configure(icm, h, u) {
-                        let mut anchor = None;
-                        for &j in &order {
-                            let theta0 = leans[j] + shift;
-                            let near = anchor.as_mut().and_then(|a| td.outcome_near(a, theta0));
-                            row[j] = near.unwrap_or_else(|| {
-                                if n == 1 {
-                                    return td.outcome(theta0);
-                                }
-                                let (o, a) = td.outcome_anchored(theta0);
-                                if a.is_some() {
-                                    anchor = a;
-                                }
-                                o
-                            });
-                        }
+        // One vector per lean, written in place: each task gets its
+        // samples' stretch of every lean's vector.
+        let chunk = chunk_for(u.len());
+        let mut outs: Vec<Vec<Outcome>> = vec![vec![Outcome::Undefined; u.len()]; n];
+        let mut stretches: Vec<Vec<&mut [Outcome]>> = Vec::new();
+        for lean in &mut outs {
+            for (k, stretch) in lean.chunks_mut(chunk).enumerate() {
+                if k == stretches.len() {
+                    stretches.push(Vec::with_capacity(n));
+                }
+                stretches[k].push(stretch);
+            }
+        }
+        u.par_chunks(chunk)
+            .zip(stretches.into_par_iter())
+            .for_each(|(draws, mut stretch)| {
+                for (i, u) in draws.iter().enumerate() {
+                    let Some((td, shift)) = self.configure(icm, h, u) else {
+                        continue;
+                    };
+                    let mut anchor = None;
+                    for &j in &order {
+                        let theta0 = leans[j] + shift;
+                        let near = anchor.as_mut().and_then(|a| td.outcome_near(a, theta0));
+                        stretch[j][i] = near.unwrap_or_else(|| {
+                            if n == 1 {
+                                return td.outcome(theta0);
+                            }
+                            let (o, a) = td.outcome_anchored(theta0);
+                            if a.is_some() {
+                                anchor = a;
+                            }
+                            o
+                        });
                     }
                 }
-                out
-            })
-            .collect();
-        (0..n)
-            .map(|j| {
-                flat.iter()
-                    .flat_map(|chunk| chunk.iter().skip(j).step_by(n.max(1)).copied())
-                    .collect()
-            })
-            .collect()
+            });
+        outs
     }
 
     /// The perturbed configurations at `(icm, h)`, none computed yet (see
@@ -359,7 +371,7 @@ impl<'p> Perturbed<'p> {
         if n > from {
             let more: Vec<Shifted> = samples.u[from..n]
                 .par_iter()
-                .with_min_len(CHUNK)
+                .with_min_len(chunk_for(n - from))
                 .map(|u| self.configure(icm, h, u))
                 .collect();
             cfg.per_sample.extend(more);
@@ -371,7 +383,7 @@ impl<'p> Perturbed<'p> {
     pub(super) fn verdicts(&self, theta0: f64, per_sample: &[Shifted]) -> Vec<Outcome> {
         per_sample
             .par_iter()
-            .with_min_len(CHUNK)
+            .with_min_len(chunk_for(per_sample.len()))
             .map(|s| match s {
                 Some((td, shift)) => td.outcome(theta0 + shift),
                 None => Outcome::Undefined,
