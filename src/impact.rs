@@ -525,7 +525,12 @@ impl FirstTrial {
         let qt = w0 * q;
         let denominator = icm + m * r * r * (1.0 - 0.5 * qt * qt);
         let estimate_rate = m * r * (vx0.abs() + (g * dt - vy0).abs()) / denominator;
-        let estimate_floor = 1e-13 * (1.0 + from.abs());
+        // Each estimate's rounding: 1e-13 of the terms it is made of.
+        let estimate_floor = 1e-13
+            * (1.0
+                + from.abs()
+                + (icm * w0.abs() + m * r * (vx0.abs() + (g * dt - vy0).abs()))
+                    / denominator.abs());
         let omega =
             from.abs() + estimate_rate * NEIGHBOUR_MAX_TURN + estimate_floor + 2.0 * CUT_SHORT_STEP;
         let impulse_bound = m * (2.0 * omega * r + vx0.abs() + vy0.abs() + g * dt);
@@ -614,8 +619,10 @@ impl Neighbourhood {
     /// value. Rounding is covered as in [`newton_error_bound`], for each
     /// lean's trial.
     pub(crate) fn bound(&self, delta: f64) -> Option<f64> {
-        // The lean's shift, allowing for the rounding of its subtraction.
-        let delta = delta.abs() * (1.0 + 1e-15) + 1e-16;
+        // The lean's shift, allowing for the rounding of its subtraction
+        // and of each lean's `φ = θ0 + ω0 Δt/4` (|φ| < 2: at most 2.2e-16
+        // each).
+        let delta = delta.abs() * (1.0 + 1e-15) + 1e-15;
         if delta.is_nan() || delta > NEIGHBOUR_MAX_TURN {
             return None;
         }

@@ -654,24 +654,68 @@ mod tests {
     use super::*;
     use crate::window::{window, WindowSettings};
 
-    /// `balances` is the sign of `margin` (no guess), and `outcome` is
-    /// `outcome_full` (whose verdict is that sign), on every state tried:
-    /// the paper dismounts, both rules, the whole `ω0` range and perturbed
-    /// take-off velocities, `θ0` on a fine grid, across the domain bound and
-    /// at distances from 1e-15 to 1e-2 rad of every window edge (where the
-    /// margin is within any error bound of 0 and the early verdict must
-    /// defer to the full solve), and likewise around every switch of a
-    /// fall's direction.
+    /// The leans the outcome tests try on `td`: a 0.01 rad grid over
+    /// `±grid/100` rad, every window edge and points 1e-15…1e-2 rad either
+    /// side of it, and likewise around every switch of a fall's direction
+    /// (where the two slacks are equal and an early outcome must defer to
+    /// the full solve); with the counts of points near edges and switches.
+    fn leans_to_try(td: &Touchdown, grid: i32) -> (Vec<f64>, u32, u32) {
+        let (mut near_edges, mut near_switches) = (0u32, 0u32);
+        let mut thetas: Vec<f64> = (-grid..=grid).map(|j| f64::from(j) * 0.01).collect();
+        for iv in window(td, &WindowSettings::default()).intervals {
+            for edge in [iv.theta0_min_rad, iv.theta0_max_rad] {
+                for e in -15..=-2 {
+                    let dist = 10f64.powi(e);
+                    thetas.extend([edge - dist, edge + dist]);
+                    near_edges += 2;
+                }
+                thetas.push(edge);
+            }
+        }
+        let side = |t: f64| match td.outcome_full(t) {
+            Outcome::Falls { backward } => Some(backward),
+            _ => None,
+        };
+        let points = thetas.clone();
+        for w in points.windows(2) {
+            let (mut a, mut b) = (w[0], w[1]);
+            let (Some(sa), Some(sb)) = (side(a), side(b)) else {
+                continue;
+            };
+            if sa == sb || b <= a {
+                continue;
+            }
+            for _ in 0..60 {
+                let m = 0.5 * (a + b);
+                if side(m) == Some(sa) {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            for e in -15..=-2 {
+                let dist = 10f64.powi(e);
+                thetas.extend([a - dist, b + dist]);
+                near_switches += 2;
+            }
+            thetas.extend([a, b]);
+        }
+        (thetas, near_edges, near_switches)
+    }
+
     /// `outcome_near` (a lean judged from a neighbouring lean's first
     /// iterate, without a trial of its own) is `outcome_full` whenever it
-    /// answers, on the states of `balances_is_the_sign_of_the_margin`
-    /// (which include leans 1e-15…1e-2 rad from every window edge), each
-    /// judged from an anchor 1e-15…2e-3 rad away on either side: across an
-    /// edge, the bound must make it defer. It must also answer for most
-    /// states at small distances, or the planner gains nothing.
+    /// answers. The states are those of `balances_is_the_sign_of_the_margin`
+    /// on a coarser grid (7 `ω0`, 2 take-off velocities): leans on a grid,
+    /// 1e-15…1e-2 rad from every window edge and from every switch of a
+    /// fall's direction ([`leans_to_try`]). Each is judged from an anchor
+    /// 1e-15…2e-3 rad away on either side, so across an edge or a switch
+    /// the bound must make it defer. It must also answer for most states at
+    /// small distances, or the planner gains nothing.
     #[test]
     fn outcome_near_is_outcome_full() {
         let offsets = [1e-15, 1e-12, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4, 3e-4, 1e-3, 2e-3];
+        let mut near_switches = 0u32;
         let mut tried = [0u32; 10];
         let mut answered = [0u32; 10];
         for name in ["paper-single", "paper-double"] {
@@ -691,17 +735,8 @@ mod tests {
                             d.vx0_m_s + dvx,
                             d.vy0_m_s + dvy,
                         );
-                        let mut thetas: Vec<f64> =
-                            (-150..=150).map(|j| f64::from(j) * 0.01).collect();
-                        for iv in window(&td, &WindowSettings::default()).intervals {
-                            for edge in [iv.theta0_min_rad, iv.theta0_max_rad] {
-                                for e in -15..=-2 {
-                                    let dist = 10f64.powi(e);
-                                    thetas.extend([edge - dist, edge + dist]);
-                                }
-                                thetas.push(edge);
-                            }
-                        }
+                        let (thetas, _, switches) = leans_to_try(&td, 150);
+                        near_switches += switches;
                         for (j, t) in thetas.into_iter().enumerate() {
                             let full = td.outcome_full(t);
                             for (i, off) in offsets.iter().enumerate() {
@@ -723,8 +758,10 @@ mod tests {
             }
         }
         // The loops ran (2 problems × 2 rules × 7 ω0 × 2 velocities × ~400
-        // leans), and up to 1e-5 rad apart nearly every anchored lean is
-        // answered (the undecided are those within the bound of an edge).
+        // leans, switches of a fall's direction among them), and up to
+        // 1e-5 rad apart nearly every anchored lean is answered (the
+        // undecided are those within the bound of an edge or a switch).
+        assert!(near_switches > 50, "{near_switches}");
         for i in 0..offsets.len() {
             assert!(tried[i] > 10_000, "{:?}", tried);
             if offsets[i] <= 1e-5 {
@@ -740,6 +777,14 @@ mod tests {
         eprintln!("tried {tried:?}\nanswered {answered:?}");
     }
 
+    /// `balances` is the sign of `margin` (no guess), and `outcome` is
+    /// `outcome_full` (whose verdict is that sign), on every state tried:
+    /// the paper dismounts, both rules, the whole `ω0` range and perturbed
+    /// take-off velocities, `θ0` on a fine grid, across the domain bound and
+    /// at distances from 1e-15 to 1e-2 rad of every window edge (where the
+    /// margin is within any error bound of 0 and the early verdict must
+    /// defer to the full solve), and likewise around every switch of a
+    /// fall's direction.
     #[test]
     fn balances_is_the_sign_of_the_margin() {
         let mut states = 0u32;
@@ -762,49 +807,9 @@ mod tests {
                             d.vx0_m_s + dvx,
                             d.vy0_m_s + dvy,
                         );
-                        let mut thetas: Vec<f64> =
-                            (-160..=160).map(|j| f64::from(j) * 0.01).collect();
-                        for iv in window(&td, &WindowSettings::default()).intervals {
-                            for edge in [iv.theta0_min_rad, iv.theta0_max_rad] {
-                                for e in -15..=-2 {
-                                    let dist = 10f64.powi(e);
-                                    thetas.extend([edge - dist, edge + dist]);
-                                    near_edges += 2;
-                                }
-                                thetas.push(edge);
-                            }
-                        }
-                        // And around every switch of a fall's direction
-                        // (where the two slacks are equal and the early
-                        // outcome must defer to the full solve).
-                        let grid = thetas.clone();
-                        for w in grid.windows(2) {
-                            let (mut a, mut b) = (w[0], w[1]);
-                            let side = |t: f64| match td.outcome_full(t) {
-                                Outcome::Falls { backward } => Some(backward),
-                                _ => None,
-                            };
-                            let (Some(sa), Some(sb)) = (side(a), side(b)) else {
-                                continue;
-                            };
-                            if sa == sb || b <= a {
-                                continue;
-                            }
-                            for _ in 0..60 {
-                                let m = 0.5 * (a + b);
-                                if side(m) == Some(sa) {
-                                    a = m;
-                                } else {
-                                    b = m;
-                                }
-                            }
-                            for e in -15..=-2 {
-                                let dist = 10f64.powi(e);
-                                thetas.extend([a - dist, b + dist]);
-                                near_switches += 2;
-                            }
-                            thetas.extend([a, b]);
-                        }
+                        let (thetas, edges, switches) = leans_to_try(&td, 160);
+                        near_edges += edges;
+                        near_switches += switches;
                         for t in thetas {
                             let reference = td.margin(t, None).margin_j > 0.0;
                             assert_eq!(td.balances(t), reference, "{name} {rule:?} ω0 {w0} θ0 {t}");

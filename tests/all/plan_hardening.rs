@@ -264,7 +264,7 @@ fn random_problems_conic_and_sampled_radius_agree() {
 /// probability equals the brute-force count exactly, and the cached path
 /// gives the same outcome vector as brute force at several leans, spread
 /// over the window and within 1e-9…5e-4 rad of each other (where most
-/// samples are judged from a neighbouring lean's solve, docs/model.md §6.8).
+/// samples are judged from a neighbouring lean's solve, docs/model.md §6.7).
 #[test]
 fn cached_monte_carlo_counts_equal_brute_force() {
     let mut problems = vec![paper("paper-single"), paper("paper-double")];
