@@ -654,6 +654,37 @@ mod tests {
     use super::*;
     use crate::window::{window, WindowSettings};
 
+    /// The touchdowns the outcome tests run on: both paper dismounts, both
+    /// rules, `steps + 1` values of `ω0` over the problem's range (`Icm`
+    /// from `H`), each with the take-off velocities changed by `dv`; with
+    /// a label for messages.
+    fn touchdowns(steps: u32, dv: &[(f64, f64)]) -> Vec<(String, Touchdown)> {
+        let mut out = Vec::new();
+        for name in ["paper-single", "paper-double"] {
+            let problem = Problem::builtin(name).expect("built in");
+            let (lo, hi) = problem.omega0_range();
+            for rule in [BalanceRule::Capture, BalanceRule::Paper] {
+                for k in 0..=steps {
+                    let w0 = lo + (hi - lo) * f64::from(k) / f64::from(steps);
+                    let icm = problem.dismount.angular_momentum_kg_m2_s / w0;
+                    for &(dvx, dvy) in dv {
+                        let d = &problem.dismount;
+                        let td = Touchdown::with_dismount(
+                            &problem,
+                            rule,
+                            icm,
+                            w0,
+                            d.vx0_m_s + dvx,
+                            d.vy0_m_s + dvy,
+                        );
+                        out.push((format!("{name} {rule:?} ω0 {w0} Δv ({dvx}, {dvy})"), td));
+                    }
+                }
+            }
+        }
+        out
+    }
+
     /// The leans the outcome tests try on `td`: a 0.01 rad grid over
     /// `±grid/100` rad, every window edge and points 1e-15…1e-2 rad either
     /// side of it, and likewise around every switch of a fall's direction
@@ -718,41 +749,19 @@ mod tests {
         let mut near_switches = 0u32;
         let mut tried = [0u32; 10];
         let mut answered = [0u32; 10];
-        for name in ["paper-single", "paper-double"] {
-            let problem = Problem::builtin(name).expect("built in");
-            let (lo, hi) = problem.omega0_range();
-            for rule in [BalanceRule::Capture, BalanceRule::Paper] {
-                for k in 0..=6 {
-                    let w0 = lo + (hi - lo) * f64::from(k) / 6.0;
-                    let icm = problem.dismount.angular_momentum_kg_m2_s / w0;
-                    for (dvx, dvy) in [(0.0, 0.0), (0.3, -0.4)] {
-                        let d = &problem.dismount;
-                        let td = Touchdown::with_dismount(
-                            &problem,
-                            rule,
-                            icm,
-                            w0,
-                            d.vx0_m_s + dvx,
-                            d.vy0_m_s + dvy,
-                        );
-                        let (thetas, _, switches) = leans_to_try(&td, 150);
-                        near_switches += switches;
-                        for (j, t) in thetas.into_iter().enumerate() {
-                            let full = td.outcome_full(t);
-                            for (i, off) in offsets.iter().enumerate() {
-                                let from = if (i + j) % 2 == 0 { t - off } else { t + off };
-                                let (_, anchor) = td.outcome_anchored(from);
-                                let Some(mut anchor) = anchor else { continue };
-                                tried[i] += 1;
-                                if let Some(o) = td.outcome_near(&mut anchor, t) {
-                                    assert_eq!(
-                                        o, full,
-                                        "{name} {rule:?} ω0 {w0} θ0 {t} from {from}"
-                                    );
-                                    answered[i] += 1;
-                                }
-                            }
-                        }
+        for (label, td) in touchdowns(6, &[(0.0, 0.0), (0.3, -0.4)]) {
+            let (thetas, _, switches) = leans_to_try(&td, 150);
+            near_switches += switches;
+            for (j, t) in thetas.into_iter().enumerate() {
+                let full = td.outcome_full(t);
+                for (i, off) in offsets.iter().enumerate() {
+                    let from = if (i + j) % 2 == 0 { t - off } else { t + off };
+                    let (_, anchor) = td.outcome_anchored(from);
+                    let Some(mut anchor) = anchor else { continue };
+                    tried[i] += 1;
+                    if let Some(o) = td.outcome_near(&mut anchor, t) {
+                        assert_eq!(o, full, "{label} θ0 {t} from {from}");
+                        answered[i] += 1;
                     }
                 }
             }
@@ -790,36 +799,17 @@ mod tests {
         let mut states = 0u32;
         let mut near_edges = 0u32;
         let mut near_switches = 0u32;
-        for name in ["paper-single", "paper-double"] {
-            let problem = Problem::builtin(name).expect("built in");
-            let (lo, hi) = problem.omega0_range();
-            for rule in [BalanceRule::Capture, BalanceRule::Paper] {
-                for k in 0..=12 {
-                    let w0 = lo + (hi - lo) * f64::from(k) / 12.0;
-                    let icm = problem.dismount.angular_momentum_kg_m2_s / w0;
-                    for (dvx, dvy) in [(0.0, 0.0), (0.3, -0.4), (-0.5, 0.6)] {
-                        let d = &problem.dismount;
-                        let td = Touchdown::with_dismount(
-                            &problem,
-                            rule,
-                            icm,
-                            w0,
-                            d.vx0_m_s + dvx,
-                            d.vy0_m_s + dvy,
-                        );
-                        let (thetas, edges, switches) = leans_to_try(&td, 160);
-                        near_edges += edges;
-                        near_switches += switches;
-                        for t in thetas {
-                            let reference = td.margin(t, None).margin_j > 0.0;
-                            assert_eq!(td.balances(t), reference, "{name} {rule:?} ω0 {w0} θ0 {t}");
-                            let full = td.outcome_full(t);
-                            assert_eq!(full.sticks(), reference, "{name} {rule:?} ω0 {w0} θ0 {t}");
-                            assert_eq!(td.outcome(t), full, "{name} {rule:?} ω0 {w0} θ0 {t}");
-                            states += 1;
-                        }
-                    }
-                }
+        for (label, td) in touchdowns(12, &[(0.0, 0.0), (0.3, -0.4), (-0.5, 0.6)]) {
+            let (thetas, edges, switches) = leans_to_try(&td, 160);
+            near_edges += edges;
+            near_switches += switches;
+            for t in thetas {
+                let reference = td.margin(t, None).margin_j > 0.0;
+                assert_eq!(td.balances(t), reference, "{label} θ0 {t}");
+                let full = td.outcome_full(t);
+                assert_eq!(full.sticks(), reference, "{label} θ0 {t}");
+                assert_eq!(td.outcome(t), full, "{label} θ0 {t}");
+                states += 1;
             }
         }
         // The loops ran: 2 problems × 2 rules × 13 ω0 × 3 velocities.
