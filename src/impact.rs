@@ -373,6 +373,27 @@ const CUT_SHORT_H: f64 = 0.1;
 /// The largest step (rad/s) after which a cold solve is cut short.
 const CUT_SHORT_STEP: f64 = 0.5;
 
+/// `F2`, a bound of `|f''(ω)|` for every `|ω| ≤ omega` and every lean,
+/// from the closed form of [`trial`]'s residual
+/// (`|vx''|, |vy''| ≤ r (Δt + |ω| Δt²/4)`, `|vx'|, |vy'| ≤ r (1 + |ω| Δt/2)`,
+/// `θi' = Δt/2`, `θavg' = Δt/4`): the curvature that
+/// [`newton_error_bound`] and [`Neighbourhood::bound`] allow for.
+fn curvature_bound(input: &ImpactInput, omega: f64) -> f64 {
+    let ImpactInput {
+        mass_kg: m,
+        r_m: r,
+        gravity_m_s2: g,
+        impact_duration_s: dt,
+        vx0_m_s: vx0,
+        vy0_m_s: vy0,
+        ..
+    } = *input;
+    let q = dt / 4.0;
+    r * (2.0 * m * r * (dt + omega * dt * dt / 4.0)
+        + 4.0 * m * r * (1.0 + omega * dt / 2.0) * q
+        + m * (2.0 * r * omega + vx0.abs() + vy0.abs() + g * dt) * q * q)
+}
+
 /// How far the root [`root`] returns can lie from the Newton iterate
 /// `next = from − step` (rad/s), `from` being where `t` was evaluated,
 /// after `iterations` trials of a solve started at `guess`; `None` when the
@@ -406,10 +427,7 @@ fn newton_error_bound(
         mass_kg: m,
         icm_kg_m2: icm,
         r_m: r,
-        gravity_m_s2: g,
         impact_duration_s: dt,
-        vx0_m_s: vx0,
-        vy0_m_s: vy0,
         omega0_rad_s: w0,
         ..
     } = *input;
@@ -429,11 +447,7 @@ fn newton_error_bound(
         return None;
     }
     let omega = from.abs() + 2.0 * eta;
-    let q = dt / 4.0;
-    let f2 = r
-        * (2.0 * m * r * (dt + omega * dt * dt / 4.0)
-            + 4.0 * m * r * (1.0 + omega * dt / 2.0) * q
-            + m * (2.0 * r * omega + vx0.abs() + vy0.abs() + g * dt) * q * q);
+    let f2 = curvature_bound(input, omega);
     let h = f2 * eta * inv_slope;
     if h.is_nan() || h > CUT_SHORT_H {
         return None;
@@ -534,10 +548,7 @@ impl FirstTrial {
         let omega =
             from.abs() + estimate_rate * NEIGHBOUR_MAX_TURN + estimate_floor + 2.0 * CUT_SHORT_STEP;
         let impulse_bound = m * (2.0 * omega * r + vx0.abs() + vy0.abs() + g * dt);
-        let f2 = r
-            * (2.0 * m * r * (dt + omega * dt * dt / 4.0)
-                + 4.0 * m * r * (1.0 + omega * dt / 2.0) * q
-                + impulse_bound * q * q);
+        let f2 = curvature_bound(input, omega);
         let residual_hi = residual.abs() + 2e-13 * magnitude;
         let valid = denominator > 0.0 && slope - slope_err > 0.0;
         Neighbourhood {
@@ -600,7 +611,7 @@ impl Neighbourhood {
     /// - `|S' − S| ≤ F2 |ê' − ê| + B δ`;
     /// - `|R' − R| ≤ (|S| + |S' − S|) |ê' − ê| + A δ`.
     ///
-    /// Here `F2` bounds `|f''|` (as in [`newton_error_bound`]);
+    /// Here `F2` bounds `|f''|` ([`curvature_bound`]);
     /// `A = r (m Ω r + J)` bounds
     /// `|∂f/∂θ0| = r |m ω r sin(θi − θavg) + Jy cos θavg − Jx sin θavg|`;
     /// `B = r (4 m r (1 + Ω Δt/2) + (2 m Ω r + J) Δt/4)` bounds
