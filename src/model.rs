@@ -158,30 +158,48 @@ fn judge_outcome(s: &Slacks, m: f64, tol: f64) -> Option<Outcome> {
     }
 }
 
+/// The change of lean (rad) up to which [`Touchdown::outcome_near`] judges
+/// from an estimate's anchor with one bound, computed once: the leans of
+/// one body configuration that the planner evaluates together lie within
+/// about 1e-5 rad of each other.
+const NEAR_CAP: f64 = 1e-4;
+
 /// Where a cut-short solve stands when it is offered an answer.
 #[derive(Clone, Copy)]
 struct Iterate<'a> {
     theta_i: f64,
     omega_i: f64,
-    /// The solve's first trial, when this is its first iterate.
-    first: Option<&'a impact::FirstTrial>,
+    /// Where the solve stands, when this is its estimate or its first
+    /// iterate.
+    first: Option<&'a impact::Early>,
 }
 
-/// What the solve of one lean, decided at its first iterate, leaves for
-/// judging a neighbouring lean of the same touchdown
+/// What the solve of one lean, decided at its estimate or its first
+/// iterate, leaves for judging a neighbouring lean of the same touchdown
 /// ([`Touchdown::outcome_near`]).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Anchor {
     theta0_rad: f64,
-    first: impact::FirstTrial,
-    /// What bounds the solves of neighbouring leans, once asked for.
+    first: impact::Early,
+    /// What bounds the solves of neighbouring leans, once asked for: from
+    /// a first trial, or (from an estimate) the bound for every change of
+    /// lean up to [`NEAR_CAP`].
     near: Option<impact::Neighbourhood>,
-    /// The first iterate and its post-impact lean.
+    capped: Option<Option<f64>>,
+    /// The estimate or first iterate, and its post-impact lean.
     omega_i: f64,
     theta_i: f64,
     /// The slacks and margin there.
     slacks: Slacks,
     margin: f64,
+}
+
+#[cfg(test)]
+impl Anchor {
+    /// The anchor is a first iterate (not an estimate).
+    fn at_first_iterate(&self) -> bool {
+        matches!(self.first, impact::Early::FirstTrial(_))
+    }
 }
 
 /// A margin evaluation on the hot path of the window search.
@@ -427,7 +445,7 @@ impl Touchdown {
 
     /// [`Touchdown::outcome`], with what its solve leaves for judging a
     /// neighbouring lean of this touchdown ([`Touchdown::outcome_near`])
-    /// when it was decided at its first iterate.
+    /// when it was decided at its estimate or its first iterate.
     pub(crate) fn outcome_anchored(&self, theta0_rad: f64) -> (Outcome, Option<Anchor>) {
         if !(self.finite && theta0_rad.abs() < FRAC_PI_2) {
             return (self.outcome_full(theta0_rad), None);
@@ -439,6 +457,7 @@ impl Touchdown {
                 theta0_rad,
                 first: *first,
                 near: None,
+                capped: None,
                 omega_i: at.omega_i,
                 theta_i: at.theta_i,
                 slacks: *s,
@@ -453,10 +472,11 @@ impl Touchdown {
     }
 
     /// [`Touchdown::outcome`] at `θ0`, judged without an impact trial from
-    /// the first iterate of a neighbouring lean's solve (`anchor`, of this
-    /// touchdown), or `None` when that cannot decide; exactly
-    /// [`Touchdown::outcome_full`] when `Some` (docs/model.md §6.7).
+    /// the estimate or first iterate of a neighbouring lean's solve
+    /// (`anchor`, of this touchdown), or `None` when that cannot decide;
+    /// exactly [`Touchdown::outcome_full`] when `Some` (docs/model.md §6.7).
     ///
+    /// [`impact::AtEstimate::near_bound`] or
     /// [`impact::Neighbourhood::bound`] bounds by `d` how far the root of
     /// `θ0`'s own solve lies from the anchor's iterate `ω`. The post-impact
     /// lean at that root lies within `|δ| + d Δt/2` of the anchor's `θi`
@@ -471,11 +491,20 @@ impl Touchdown {
         }
         let input = self.impact_input(anchor.theta0_rad);
         let delta = theta0_rad - anchor.theta0_rad;
-        let first = anchor.first;
-        let d = anchor
-            .near
-            .get_or_insert_with(|| first.neighbourhood(&input))
-            .bound(delta)?;
+        let d = match anchor.first {
+            // The bound grows with |δ|: one bound serves every lean within
+            // the cap.
+            impact::Early::Estimate(at) if delta.abs() <= NEAR_CAP => anchor
+                .capped
+                .get_or_insert_with(|| at.near_bound(&input, self.quarter_turn_cos, NEAR_CAP))
+                .as_ref()
+                .copied()?,
+            impact::Early::Estimate(at) => at.near_bound(&input, self.quarter_turn_cos, delta)?,
+            impact::Early::FirstTrial(first) => anchor
+                .near
+                .get_or_insert_with(|| first.neighbourhood(&input))
+                .bound(delta)?,
+        };
         let theta_i = anchor.theta_i.abs().max((anchor.theta_i + delta).abs());
         let tol = self.allowance(&input, theta_i, anchor.omega_i, d)?
             + self.body.weight_n * self.feet() * delta.abs();
@@ -569,7 +598,7 @@ impl Touchdown {
         let decide = |frame: &impact::Frame,
                       omega_i: f64,
                       d: f64,
-                      first: Option<&impact::FirstTrial>|
+                      first: Option<&impact::Early>|
          -> Option<R> {
             let theta_i = impact::theta_i(input, omega_i);
             let tol = self.allowance(input, theta_i, omega_i, d)?;
@@ -734,9 +763,9 @@ mod tests {
         (thetas, near_edges, near_switches)
     }
 
-    /// `outcome_near` (a lean judged from a neighbouring lean's first
-    /// iterate, without a trial of its own) is `outcome_full` whenever it
-    /// answers. The states are those of `balances_is_the_sign_of_the_margin`
+    /// `outcome_near` (a lean judged from a neighbouring lean's estimate or
+    /// first iterate, without a trial of its own) is `outcome_full` whenever
+    /// it answers. The states are those of `balances_is_the_sign_of_the_margin`
     /// on a coarser grid (7 `ω0`, 2 take-off velocities): leans on a grid,
     /// 1e-15…1e-2 rad from every window edge and from every switch of a
     /// fall's direction ([`leans_to_try`]). Each is judged from an anchor
@@ -749,6 +778,8 @@ mod tests {
         let mut near_switches = 0u32;
         let mut tried = [0u32; 10];
         let mut answered = [0u32; 10];
+        // Anchors at an estimate and at a first iterate: tried, answered.
+        let mut kinds = [[0u32; 2]; 2];
         for (label, td) in touchdowns(6, &[(0.0, 0.0), (0.3, -0.4)]) {
             let (thetas, _, switches) = leans_to_try(&td, 150);
             near_switches += switches;
@@ -758,10 +789,13 @@ mod tests {
                     let from = if (i + j) % 2 == 0 { t - off } else { t + off };
                     let (_, anchor) = td.outcome_anchored(from);
                     let Some(mut anchor) = anchor else { continue };
+                    let kind = usize::from(anchor.at_first_iterate());
                     tried[i] += 1;
+                    kinds[kind][0] += 1;
                     if let Some(o) = td.outcome_near(&mut anchor, t) {
                         assert_eq!(o, full, "{label} θ0 {t} from {from}");
                         answered[i] += 1;
+                        kinds[kind][1] += 1;
                     }
                 }
             }
@@ -783,7 +817,11 @@ mod tests {
                 );
             }
         }
-        eprintln!("tried {tried:?}\nanswered {answered:?}");
+        // Both kinds of anchor are exercised, each answering some.
+        for [t, a] in kinds {
+            assert!(t > 1000 && a > 100, "{kinds:?}");
+        }
+        eprintln!("tried {tried:?}\nanswered {answered:?}\nby kind {kinds:?}");
     }
 
     /// `balances` is the sign of `margin` (no guess), and `outcome` is
