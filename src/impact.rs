@@ -482,7 +482,9 @@ fn newton_error_bound(
 /// [`root`] — converge, ending within 4 trials (the argument of
 /// [`newton_error_bound`], from `ê` with `η ≤ 0.5`). Rounding is allowed for
 /// as there: 1e-13 of the magnitudes involved, and 1e-9 rad/s
-/// (1e-9 · |ω| beyond 1 rad/s).
+/// (1e-9 · |ω| beyond 1 rad/s); sized by judgement, as there, some hundreds
+/// of times the rounding of any term. The bound is sharp to first order in
+/// `ε`, so these allowances are most of its room.
 fn estimate_error_bound(
     input: &ImpactInput,
     frame: &Frame,
@@ -533,7 +535,9 @@ fn estimate_bound_from(
     // Rounding: of the estimate (so of L(ê) = 0) and of L' and the bounds.
     let magnitude = icm * (w + w0.abs()) + mr * (vx0.abs() + c.abs()) + mr2 * w;
     let slope_lo = icm + mr2 * quarter_turn_cos - g1 - 1e-13 * (icm + mr2 + g1);
-    if slope_lo.is_nan() || slope_lo <= 0.0 {
+    // The bound is derived for a body (m, r, Δt positive) with a positive
+    // slope (each comparison false for NaN).
+    if !(slope_lo > 0.0 && mr > 0.0 && q > 0.0) {
         return None;
     }
     // One division: this runs for every cold solve of the Monte Carlo.
@@ -814,7 +818,7 @@ impl Neighbourhood {
     /// lean's trial.
     pub(crate) fn bound(&self, delta: f64) -> Option<f64> {
         // The lean's shift, allowing for the rounding of its subtraction
-        // and of each lean's `φ = θ0 + ω0 Δt/4` (|φ| < 2: at most 2.2e-16
+        // and of each lean's `φ = θ0 + ω0 Δt/4` (|φ| < 4: at most 4.4e-16
         // each).
         let delta = delta.abs() * (1.0 + 1e-15) + 1e-15;
         if delta.is_nan() || delta > NEIGHBOUR_MAX_TURN {

@@ -493,7 +493,9 @@ impl Touchdown {
         let delta = theta0_rad - anchor.theta0_rad;
         let d = match anchor.first {
             // The bound grows with |δ|: one bound serves every lean within
-            // the cap.
+            // the cap. Where it fails, the lean is solved (trying its own
+            // δ's bound as well recovers a few leans but costs more than it
+            // saves: 1.3 M instructions more on paper-double's plan).
             impact::Early::Estimate(at) if delta.abs() <= NEAR_CAP => anchor
                 .capped
                 .get_or_insert_with(|| at.near_bound(&input, self.quarter_turn_cos, NEAR_CAP))
