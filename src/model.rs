@@ -181,17 +181,26 @@ struct Iterate<'a> {
 pub(crate) struct Anchor {
     theta0_rad: f64,
     first: impact::Early,
-    /// What bounds the solves of neighbouring leans, once asked for: from
-    /// a first trial, or (from an estimate) the bound for every change of
-    /// lean up to [`NEAR_CAP`].
-    near: Option<impact::Neighbourhood>,
-    capped: Option<Option<f64>>,
+    /// What bounds the solves of neighbouring leans, once asked for.
+    near: Near,
     /// The estimate or first iterate, and its post-impact lean.
     omega_i: f64,
     theta_i: f64,
     /// The slacks and margin there.
     slacks: Slacks,
     margin: f64,
+}
+
+/// An anchor's bound for neighbouring leans, computed when first asked for.
+#[derive(Debug, Clone, Copy)]
+enum Near {
+    Unasked,
+    /// From a first trial: the parts that do not depend on the change of
+    /// lean.
+    Trial(impact::Neighbourhood),
+    /// From an estimate: the bound for every change of lean up to
+    /// [`NEAR_CAP`] (`None`: it does not hold).
+    Capped(Option<f64>),
 }
 
 #[cfg(test)]
@@ -456,8 +465,7 @@ impl Touchdown {
             let anchor = at.first.map(|first| Anchor {
                 theta0_rad,
                 first: *first,
-                near: None,
-                capped: None,
+                near: Near::Unasked,
                 omega_i: at.omega_i,
                 theta_i: at.theta_i,
                 slacks: *s,
@@ -492,20 +500,27 @@ impl Touchdown {
         let input = self.impact_input(anchor.theta0_rad);
         let delta = theta0_rad - anchor.theta0_rad;
         let d = match anchor.first {
+            impact::Early::FirstTrial(first) => match &anchor.near {
+                Near::Trial(near) => near.bound(delta)?,
+                _ => {
+                    let near = first.neighbourhood(&input);
+                    anchor.near = Near::Trial(near);
+                    near.bound(delta)?
+                }
+            },
             // The bound grows with |δ|: one bound serves every lean within
             // the cap. Where it fails, the lean is solved (trying its own
             // δ's bound as well recovers a few leans but costs more than it
             // saves: 1.3 M instructions more on paper-double's plan).
-            impact::Early::Estimate(at) if delta.abs() <= NEAR_CAP => anchor
-                .capped
-                .get_or_insert_with(|| at.near_bound(&input, self.quarter_turn_cos, NEAR_CAP))
-                .as_ref()
-                .copied()?,
+            impact::Early::Estimate(at) if delta.abs() <= NEAR_CAP => match anchor.near {
+                Near::Capped(d) => d?,
+                _ => {
+                    let d = at.near_bound(&input, self.quarter_turn_cos, NEAR_CAP);
+                    anchor.near = Near::Capped(d);
+                    d?
+                }
+            },
             impact::Early::Estimate(at) => at.near_bound(&input, self.quarter_turn_cos, delta)?,
-            impact::Early::FirstTrial(first) => anchor
-                .near
-                .get_or_insert_with(|| first.neighbourhood(&input))
-                .bound(delta)?,
         };
         let theta_i = anchor.theta_i.abs().max((anchor.theta_i + delta).abs());
         let tol = self.allowance(&input, theta_i, anchor.omega_i, d)?
