@@ -215,7 +215,9 @@ def longest_stall(call):
     "call",
     [
         lambda: DOUBLE.evaluate(np.linspace(-0.3, 0.1, 2_000_000), 10.0),
-        lambda: DOUBLE.plan(samples=100_000),
+        # 400 000 samples: a 100 000-sample plan now takes about 0.2 s,
+        # too short to tell on a quiet machine.
+        lambda: DOUBLE.plan(samples=400_000),
         lambda: DOUBLE.windows(steps=200_000),
     ],
     ids=["evaluate", "plan", "windows"],
