@@ -457,6 +457,12 @@ fn newton_error_bound(
     bound.is_finite().then_some(bound)
 }
 
+/// `c = g Δt − vy0` (m/s): `Jy / m` at `ωi = 0` (eq. 1), the vertical
+/// term of the estimate and of the bounds on it.
+fn vertical_change_at_rest(input: &ImpactInput) -> f64 {
+    input.gravity_m_s2 * input.impact_duration_s - input.vy0_m_s
+}
+
 /// How far the root [`root`] returns from the rigid-body estimate `guess`
 /// (of [`estimate_with`], with `frame` and `quarter_turn_cos`) can lie from
 /// it (rad/s), with no trial evaluated; `None` when the bound below does not
@@ -491,7 +497,7 @@ fn estimate_error_bound(
     quarter_turn_cos: f64,
     guess: f64,
 ) -> Option<(f64, AtEstimate)> {
-    let c = input.gravity_m_s2 * input.impact_duration_s - input.vy0_m_s;
+    let c = vertical_change_at_rest(input);
     let vx0 = input.vx0_m_s;
     let at = AtEstimate {
         speed: guess.abs(),
@@ -516,15 +522,13 @@ fn estimate_bound_from(
         mass_kg: m,
         icm_kg_m2: icm,
         r_m: r,
-        gravity_m_s2: g,
         impact_duration_s: dt,
         vx0_m_s: vx0,
-        vy0_m_s: vy0,
         omega0_rad_s: w0,
         ..
     } = *input;
     let q = dt / 4.0;
-    let c = g * dt - vy0;
+    let c = vertical_change_at_rest(input);
     let alpha = (w0 * q).abs();
     let eps = w * q;
     let half_eps2 = 0.5 * eps * eps;
@@ -565,21 +569,18 @@ fn estimate_motion(input: &ImpactInput, from: f64) -> Option<(f64, f64)> {
         mass_kg: m,
         icm_kg_m2: icm,
         r_m: r,
-        gravity_m_s2: g,
         impact_duration_s: dt,
         vx0_m_s: vx0,
-        vy0_m_s: vy0,
         omega0_rad_s: w0,
         ..
     } = *input;
     let qt = w0 * (dt / 4.0);
     let denominator = icm + m * r * r * (1.0 - 0.5 * qt * qt);
-    let rate = m * r * (vx0.abs() + (g * dt - vy0).abs()) / denominator;
+    let c = vertical_change_at_rest(input).abs();
+    let rate = m * r * (vx0.abs() + c) / denominator;
     // Each estimate's rounding: 1e-13 of the terms it is made of.
-    let floor = 1e-13
-        * (1.0
-            + from.abs()
-            + (icm * w0.abs() + m * r * (vx0.abs() + (g * dt - vy0).abs())) / denominator.abs());
+    let floor =
+        1e-13 * (1.0 + from.abs() + (icm * w0.abs() + m * r * (vx0.abs() + c)) / denominator.abs());
     (denominator > 0.0).then_some((rate, floor))
 }
 
@@ -619,7 +620,7 @@ impl AtEstimate {
         }
         let (rate, floor) = estimate_motion(input, self.speed)?;
         let moved = rate * delta + floor;
-        let c = input.gravity_m_s2 * input.impact_duration_s - input.vy0_m_s;
+        let c = vertical_change_at_rest(input);
         let turned = (input.vx0_m_s.abs() + c.abs()) * delta;
         let d = estimate_bound_from(
             input,
