@@ -452,30 +452,34 @@ impl Touchdown {
         }
     }
 
-    /// [`Touchdown::outcome`], with what its solve leaves for judging a
-    /// neighbouring lean of this touchdown ([`Touchdown::outcome_near`])
-    /// when it was decided at its estimate or its first iterate.
-    pub(crate) fn outcome_anchored(&self, theta0_rad: f64) -> (Outcome, Option<Anchor>) {
+    /// [`Touchdown::outcome`], leaving in `anchor` what its solve offers for
+    /// judging a neighbouring lean of this touchdown
+    /// ([`Touchdown::outcome_near`]) when it was decided at its estimate or
+    /// its first iterate; `anchor` is left as it was otherwise. (Written in
+    /// place: the anchor is large, and returning it would copy it.)
+    pub(crate) fn outcome_anchored(&self, theta0_rad: f64, anchor: &mut Option<Anchor>) -> Outcome {
         if !(self.finite && theta0_rad.abs() < FRAC_PI_2) {
-            return (self.outcome_full(theta0_rad), None);
+            return self.outcome_full(theta0_rad);
         }
         let input = self.impact_input(theta0_rad);
         let judge = |s: &Slacks, m: f64, tol: f64, at: Iterate| {
             let outcome = judge_outcome(s, m, tol)?;
-            let anchor = at.first.map(|first| Anchor {
-                theta0_rad,
-                first: *first,
-                near: Near::Unasked,
-                omega_i: at.omega_i,
-                theta_i: at.theta_i,
-                slacks: *s,
-                margin: m,
-            });
-            Some((outcome, anchor))
+            if let Some(first) = at.first {
+                *anchor = Some(Anchor {
+                    theta0_rad,
+                    first: *first,
+                    near: Near::Unasked,
+                    omega_i: at.omega_i,
+                    theta_i: at.theta_i,
+                    slacks: *s,
+                    margin: m,
+                });
+            }
+            Some(outcome)
         };
         match self.cut_short(&input, judge) {
             Ok(decided) => decided,
-            Err(root) => (self.outcome_of_root(&input, root), None),
+            Err(root) => self.outcome_of_root(&input, root),
         }
     }
 
@@ -609,7 +613,7 @@ impl Touchdown {
     fn cut_short<R>(
         &self,
         input: &ImpactInput,
-        judge: impl Fn(&Slacks, f64, f64, Iterate) -> Option<R>,
+        mut judge: impl FnMut(&Slacks, f64, f64, Iterate) -> Option<R>,
     ) -> Result<R, Option<f64>> {
         let b = &self.body;
         let decide = |frame: &impact::Frame,
@@ -804,7 +808,8 @@ mod tests {
                 let full = td.outcome_full(t);
                 for (i, off) in offsets.iter().enumerate() {
                     let from = if (i + j) % 2 == 0 { t - off } else { t + off };
-                    let (_, anchor) = td.outcome_anchored(from);
+                    let mut anchor = None;
+                    td.outcome_anchored(from, &mut anchor);
                     let Some(mut anchor) = anchor else { continue };
                     let kind = usize::from(anchor.at_first_iterate());
                     tried[i] += 1;

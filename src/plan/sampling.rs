@@ -329,9 +329,13 @@ impl<'p> Perturbed<'p> {
             .zip(stretches.into_par_iter())
             .for_each(|(draws, mut stretch)| {
                 for (i, u) in draws.iter().enumerate() {
-                    let Some((td, shift)) = self.configure(icm, h, u) else {
+                    // Borrowed in place: moving the touchdown out of the
+                    // `Option` would copy it.
+                    let configured = self.configure(icm, h, u);
+                    let Some((td, shift)) = &configured else {
                         continue;
                     };
+                    let shift = *shift;
                     let mut anchor = None;
                     for &j in &order {
                         let theta0 = leans[j] + shift;
@@ -340,11 +344,7 @@ impl<'p> Perturbed<'p> {
                             if n == 1 {
                                 return td.outcome(theta0);
                             }
-                            let (o, a) = td.outcome_anchored(theta0);
-                            if a.is_some() {
-                                anchor = a;
-                            }
-                            o
+                            td.outcome_anchored(theta0, &mut anchor)
                         });
                     }
                 }
