@@ -643,10 +643,13 @@ struct Tracker {
     /// The reach of each grid point's sign certificate, `|M_j| / L`, and of
     /// the comparison of points `j` and `j + 1`, `|M_j − M_{j+1}| / L`
     /// (`+∞` where none is needed): each holds while `ω0` stays closer than
-    /// that to the stored values' `ω0` (module docs).
+    /// that to the stored values' `ω0` (module docs). Both are padded
+    /// with [`SCAN_LANES`] entries of `+∞` after the grid, for
+    /// [`Tracker::first_expired`].
     reach_sign: Vec<f64>,
     reach_pair: Vec<f64>,
-    /// Scratch: `|ω0 − ω0'_j|`, and a 0 after the last point.
+    /// Scratch: `|ω0 − ω0'_j|`, and 0 after the last point (the comparison
+    /// there has infinite reach) and in the padding.
     dist: Vec<f64>,
     /// The grid points evaluated at the current `ω0`, and whether one of
     /// them changed sign.
@@ -667,6 +670,15 @@ struct Tracker {
 /// A decision of the last full scan no longer holds at this `ω0`.
 struct Changed;
 
+/// Grid points [`Tracker::first_expired`] tests at once.
+const SCAN_LANES: usize = 8;
+
+/// Reaches followed by [`SCAN_LANES`] of `+∞`.
+fn padded(mut reaches: Vec<f64>) -> Vec<f64> {
+    reaches.resize(reaches.len() + SCAN_LANES, f64::INFINITY);
+    reaches
+}
+
 impl Tracker {
     fn new(settings: &WindowSettings) -> Self {
         let thetas = grid(settings);
@@ -681,9 +693,9 @@ impl Tracker {
             thetas,
             candidates: Vec::new(),
             is_candidate: vec![false; n],
-            reach_sign: vec![f64::NEG_INFINITY; n],
-            reach_pair: vec![f64::NEG_INFINITY; n],
-            dist: vec![0.0; n + 1],
+            reach_sign: padded(vec![f64::NEG_INFINITY; n]),
+            reach_pair: padded(vec![f64::NEG_INFINITY; n]),
+            dist: vec![0.0; n + 1 + SCAN_LANES],
             fresh: Vec::with_capacity(n),
             flipped: false,
             edges: Vec::new(),
@@ -900,19 +912,30 @@ impl Tracker {
     /// The first grid point from `from` on whose sign, or comparison with
     /// its right neighbour, is no longer covered by its reach at the
     /// distances `dist` (a comparison of two values of this `ω0` is exact).
+    ///
+    /// This sweeps the whole grid at least once per `ω0`: it tests
+    /// [`SCAN_LANES`] points at a time without branches, into a bit mask,
+    /// which the compiler turns into vector code, reading past the grid
+    /// into the padding (distance 0: never expired).
     fn first_expired(&self, from: usize) -> Option<usize> {
         let n = self.thetas.len();
-        let dist = self.dist.get(from..=n)?;
-        let signs = self.reach_sign.get(from..n)?;
-        let pairs = self.reach_pair.get(from..n)?;
-        dist.windows(2)
-            .zip(signs.iter().zip(pairs))
-            .position(|(d, (&sign, &pair))| {
-                let both = d[0] + d[1];
-                // Without short circuits: the loop stays branch-free.
-                (d[0] > 0.0) & (d[0] >= sign) | (both > 0.0) & (both >= pair)
-            })
-            .map(|i| i + from)
+        let mut start = from;
+        while start < n {
+            let d = self.dist.get(start..=start + SCAN_LANES)?;
+            let signs = self.reach_sign.get(start..start + SCAN_LANES)?;
+            let pairs = self.reach_pair.get(start..start + SCAN_LANES)?;
+            let mut mask = 0u32;
+            for i in 0..SCAN_LANES {
+                let both = d[i] + d[i + 1];
+                let expired = (d[i] > 0.0) & (d[i] >= signs[i]) | (both > 0.0) & (both >= pairs[i]);
+                mask |= u32::from(expired) << i;
+            }
+            if mask != 0 {
+                return Some(start + mask.trailing_zeros() as usize);
+            }
+            start += SCAN_LANES;
+        }
+        None
     }
 
     /// The hidden maxima of candidate `k` at or below zero: each stays so
