@@ -544,30 +544,31 @@ pub fn band_parallel(
     chunks.into_iter().flatten().collect()
 }
 
-/// An edge followed along the band.
-#[derive(Debug, Clone)]
+/// An edge followed along the band: `Copy`, its histories inline, as every
+/// window of a band updates each edge.
+#[derive(Debug, Clone, Copy)]
 struct TrackedEdge {
     rising: bool,
     /// The `θ0` range where the full scan found it.
     lo: f64,
     hi: f64,
     /// Its last positions `(ω0, θ0)`, oldest first.
-    history: Vec<(f64, f64)>,
-    /// `∂M/∂θ0` there at the same `ω0` (J/rad; NaN if unknown).
-    slopes: Vec<(f64, f64)>,
+    history: Recent<3>,
+    /// `∂M/∂θ0` at its last two positions where it was measured (J/rad).
+    slopes: Recent<2>,
     /// The impact root `ωi` at its last positions `(ω0, ωi)`, oldest first:
     /// extrapolated, the warm start of its first evaluation.
-    roots: Vec<(f64, f64)>,
+    roots: Recent<3>,
 }
 
 impl TrackedEdge {
     fn theta(&self) -> f64 {
-        self.history.last().map_or(f64::NAN, |p| p.1)
+        self.history.points().last().map_or(f64::NAN, |p| p.1)
     }
 
     fn predict(&self, w0: f64) -> (f64, f64) {
-        let theta = extrapolate(&self.history, w0);
-        let slope = extrapolate(&self.slopes, w0);
+        let theta = extrapolate(self.history.points(), w0);
+        let slope = extrapolate(self.slopes.points(), w0);
         // The margin rises through a rising edge: a slope of the other sign
         // (extrapolated across a kink) is no use.
         let sign_ok = if self.rising {
@@ -579,29 +580,52 @@ impl TrackedEdge {
     }
 
     fn record(&mut self, w0: f64, theta: f64, slope: f64) {
-        push_last(&mut self.history, (w0, theta), 3);
+        self.history.push((w0, theta));
         if slope.is_finite() {
-            push_last(&mut self.slopes, (w0, slope), 2);
+            self.slopes.push((w0, slope));
         }
     }
 
     /// The impact root's guess at its predicted position at `w0`: the
     /// extrapolated root, else the last one (NaN if none).
     fn root_guess(&self, w0: f64) -> f64 {
-        let guess = extrapolate(&self.roots, w0);
+        let guess = extrapolate(self.roots.points(), w0);
         if guess.is_finite() {
             guess
         } else {
-            self.roots.last().map_or(f64::NAN, |p| p.1)
+            self.roots.points().last().map_or(f64::NAN, |p| p.1)
         }
     }
 }
 
-fn push_last(v: &mut Vec<(f64, f64)>, p: (f64, f64), keep: usize) {
-    if v.len() == keep {
-        v.remove(0);
+/// The last `K` points `(x, y)` pushed, oldest first.
+#[derive(Debug, Clone, Copy)]
+struct Recent<const K: usize> {
+    buf: [(f64, f64); K],
+    len: usize,
+}
+
+impl<const K: usize> Recent<K> {
+    /// No points.
+    const EMPTY: Self = Recent {
+        buf: [(f64::NAN, f64::NAN); K],
+        len: 0,
+    };
+
+    /// The points, oldest first.
+    fn points(&self) -> &[(f64, f64)] {
+        &self.buf[..self.len]
     }
-    v.push(p);
+
+    /// Append `p`, dropping the oldest point once there are `K`.
+    fn push(&mut self, p: (f64, f64)) {
+        if self.len == K {
+            self.buf.copy_within(1.., 0);
+            self.len -= 1;
+        }
+        self.buf[self.len] = p;
+        self.len += 1;
+    }
 }
 
 /// Polynomial extrapolation (degree one less than the points, at most
@@ -757,14 +781,14 @@ impl Tracker {
                     .filter(|&(_, p)| (e.lo..=e.hi).contains(&p))
                     .min_by(|a, b| (a.1 - e.theta).abs().total_cmp(&(b.1 - e.theta).abs()))
                     .map(|(o, _)| o)
-                    .cloned()
+                    .copied()
                     .unwrap_or(TrackedEdge {
                         rising: e.rising,
                         lo: e.lo,
                         hi: e.hi,
-                        history: Vec::new(),
-                        slopes: Vec::new(),
-                        roots: Vec::new(),
+                        history: Recent::EMPTY,
+                        slopes: Recent::EMPTY,
+                        roots: Recent::EMPTY,
                     });
                 tracked.lo = e.lo;
                 tracked.hi = e.hi;
@@ -1045,7 +1069,7 @@ impl Tracker {
                 return Err(Changed);
             };
             taken[i] = true;
-            let mut edge = self.edges[i].clone();
+            let mut edge = self.edges[i];
             edge.lo = lo;
             edge.hi = hi;
             edges.push((predicted[i], edge));
@@ -1118,7 +1142,7 @@ impl Tracker {
             }
             previous = theta;
             if last.is_finite() {
-                push_last(&mut e.roots, (w0, last), 3);
+                e.roots.push((w0, last));
             }
             e.record(w0, theta, slope);
         }
@@ -1189,8 +1213,14 @@ fn refine(
         if !fx.is_finite() {
             return None;
         }
-        let at = buf[..len].partition_point(|p| p.0 < x);
-        buf.copy_within(at..len, at + 1);
+        // Insertion into the sorted points (at most MAX_EDGE_STEPS + 1), before
+        // any at the same θ0, as a binary search for the first `≥ x` would
+        // (`x` is finite: clamped, and a non-finite secant step returned).
+        let mut at = len;
+        while at > 0 && buf[at - 1].0 >= x {
+            buf[at] = buf[at - 1];
+            at -= 1;
+        }
         buf[at] = (x, fx);
         len += 1;
         let points = &buf[..len];
