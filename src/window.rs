@@ -717,8 +717,8 @@ impl Tracker {
             thetas,
             candidates: Vec::new(),
             is_candidate: vec![false; n],
-            reach_sign: padded(vec![f64::NEG_INFINITY; n]),
-            reach_pair: padded(vec![f64::NEG_INFINITY; n]),
+            reach_sign: padded(vec![stored_reach(f64::NAN); n]),
+            reach_pair: padded(vec![stored_reach(f64::NAN); n]),
             dist: vec![0.0; n + 1 + SCAN_LANES],
             fresh: Vec::with_capacity(n),
             flipped: false,
@@ -862,7 +862,7 @@ impl Tracker {
         let v = self.values[j];
         // −∞ (a fall) is re-checked by the turn-by-turn refresh.
         self.reach_sign[j] = if v.is_finite() {
-            or_none(v.abs() / self.rate)
+            stored_reach(v.abs() / self.rate)
         } else {
             f64::INFINITY
         };
@@ -885,7 +885,7 @@ impl Tracker {
         if !a.is_finite() || !b.is_finite() || !(watched(k, a) || watched(k + 1, b)) {
             return f64::INFINITY;
         }
-        or_none((a - b).abs() / self.rate)
+        stored_reach((a - b).abs() / self.rate)
     }
 
     /// Check every grid certificate at this `ω0`, refreshing each point
@@ -950,8 +950,9 @@ impl Tracker {
             let pairs = self.reach_pair.get(start..start + SCAN_LANES)?;
             let mut mask = 0u32;
             for i in 0..SCAN_LANES {
-                let both = d[i] + d[i + 1];
-                let expired = (d[i] > 0.0) & (d[i] >= signs[i]) | (both > 0.0) & (both >= pairs[i]);
+                // `d > 0 && d >= reach`, the reaches being positive
+                // (`stored_reach`).
+                let expired = (d[i] >= signs[i]) | (d[i] + d[i + 1] >= pairs[i]);
                 mask |= u32::from(expired) << i;
             }
             if mask != 0 {
@@ -1255,13 +1256,17 @@ fn refine(
     None
 }
 
-/// A reach that cannot be told (NaN: a zero margin under a zero rate bound)
-/// is none.
-fn or_none(reach: f64) -> f64 {
+/// A reach as stored. One that cannot be told (NaN: a zero margin under a
+/// zero rate bound) is none, and a distance of 0 (a value of this `ω0`) is
+/// always covered, so none is the least positive `f64`: for a distance
+/// `d ≥ 0`, `d >= stored_reach(r)` is then `d > 0 && d >= r` (`r` not NaN),
+/// one comparison in [`Tracker::first_expired`] instead of two.
+fn stored_reach(reach: f64) -> f64 {
+    let least = f64::from_bits(1);
     if reach.is_nan() {
-        f64::NEG_INFINITY
+        least
     } else {
-        reach
+        reach.max(least)
     }
 }
 
