@@ -544,30 +544,31 @@ pub fn band_parallel(
     chunks.into_iter().flatten().collect()
 }
 
-/// An edge followed along the band.
-#[derive(Debug, Clone)]
+/// An edge followed along the band: `Copy`, its histories inline, as every
+/// window of a band updates each edge.
+#[derive(Debug, Clone, Copy)]
 struct TrackedEdge {
     rising: bool,
     /// The `θ0` range where the full scan found it.
     lo: f64,
     hi: f64,
     /// Its last positions `(ω0, θ0)`, oldest first.
-    history: Vec<(f64, f64)>,
-    /// `∂M/∂θ0` there at the same `ω0` (J/rad; NaN if unknown).
-    slopes: Vec<(f64, f64)>,
+    history: Recent<3>,
+    /// `∂M/∂θ0` at its last two positions where it was measured (J/rad).
+    slopes: Recent<2>,
     /// The impact root `ωi` at its last positions `(ω0, ωi)`, oldest first:
     /// extrapolated, the warm start of its first evaluation.
-    roots: Vec<(f64, f64)>,
+    roots: Recent<3>,
 }
 
 impl TrackedEdge {
     fn theta(&self) -> f64 {
-        self.history.last().map_or(f64::NAN, |p| p.1)
+        self.history.points().last().map_or(f64::NAN, |p| p.1)
     }
 
     fn predict(&self, w0: f64) -> (f64, f64) {
-        let theta = extrapolate(&self.history, w0);
-        let slope = extrapolate(&self.slopes, w0);
+        let theta = extrapolate(self.history.points(), w0);
+        let slope = extrapolate(self.slopes.points(), w0);
         // The margin rises through a rising edge: a slope of the other sign
         // (extrapolated across a kink) is no use.
         let sign_ok = if self.rising {
@@ -579,29 +580,52 @@ impl TrackedEdge {
     }
 
     fn record(&mut self, w0: f64, theta: f64, slope: f64) {
-        push_last(&mut self.history, (w0, theta), 3);
+        self.history.push((w0, theta));
         if slope.is_finite() {
-            push_last(&mut self.slopes, (w0, slope), 2);
+            self.slopes.push((w0, slope));
         }
     }
 
     /// The impact root's guess at its predicted position at `w0`: the
     /// extrapolated root, else the last one (NaN if none).
     fn root_guess(&self, w0: f64) -> f64 {
-        let guess = extrapolate(&self.roots, w0);
+        let guess = extrapolate(self.roots.points(), w0);
         if guess.is_finite() {
             guess
         } else {
-            self.roots.last().map_or(f64::NAN, |p| p.1)
+            self.roots.points().last().map_or(f64::NAN, |p| p.1)
         }
     }
 }
 
-fn push_last(v: &mut Vec<(f64, f64)>, p: (f64, f64), keep: usize) {
-    if v.len() == keep {
-        v.remove(0);
+/// The last `K` points `(x, y)` pushed, oldest first.
+#[derive(Debug, Clone, Copy)]
+struct Recent<const K: usize> {
+    buf: [(f64, f64); K],
+    len: usize,
+}
+
+impl<const K: usize> Recent<K> {
+    /// No points.
+    const EMPTY: Self = Recent {
+        buf: [(f64::NAN, f64::NAN); K],
+        len: 0,
+    };
+
+    /// The points, oldest first.
+    fn points(&self) -> &[(f64, f64)] {
+        &self.buf[..self.len]
     }
-    v.push(p);
+
+    /// Append `p`, dropping the oldest point once there are `K`.
+    fn push(&mut self, p: (f64, f64)) {
+        if self.len == K {
+            self.buf.copy_within(1.., 0);
+            self.len -= 1;
+        }
+        self.buf[self.len] = p;
+        self.len += 1;
+    }
 }
 
 /// Polynomial extrapolation (degree one less than the points, at most
@@ -643,10 +667,13 @@ struct Tracker {
     /// The reach of each grid point's sign certificate, `|M_j| / L`, and of
     /// the comparison of points `j` and `j + 1`, `|M_j − M_{j+1}| / L`
     /// (`+∞` where none is needed): each holds while `ω0` stays closer than
-    /// that to the stored values' `ω0` (module docs).
+    /// that to the stored values' `ω0` (module docs). Both are padded
+    /// with [`SCAN_LANES`] entries of `+∞` after the grid, for
+    /// [`Tracker::first_expired`].
     reach_sign: Vec<f64>,
     reach_pair: Vec<f64>,
-    /// Scratch: `|ω0 − ω0'_j|`, and a 0 after the last point.
+    /// Scratch: `|ω0 − ω0'_j|`, and 0 after the last point (the comparison
+    /// there has infinite reach) and in the padding.
     dist: Vec<f64>,
     /// The grid points evaluated at the current `ω0`, and whether one of
     /// them changed sign.
@@ -667,6 +694,15 @@ struct Tracker {
 /// A decision of the last full scan no longer holds at this `ω0`.
 struct Changed;
 
+/// Grid points [`Tracker::first_expired`] tests at once.
+const SCAN_LANES: usize = 8;
+
+/// Reaches followed by [`SCAN_LANES`] of `+∞`.
+fn padded(mut reaches: Vec<f64>) -> Vec<f64> {
+    reaches.resize(reaches.len() + SCAN_LANES, f64::INFINITY);
+    reaches
+}
+
 impl Tracker {
     fn new(settings: &WindowSettings) -> Self {
         let thetas = grid(settings);
@@ -681,9 +717,9 @@ impl Tracker {
             thetas,
             candidates: Vec::new(),
             is_candidate: vec![false; n],
-            reach_sign: vec![f64::NEG_INFINITY; n],
-            reach_pair: vec![f64::NEG_INFINITY; n],
-            dist: vec![0.0; n + 1],
+            reach_sign: padded(vec![stored_reach(f64::NAN); n]),
+            reach_pair: padded(vec![stored_reach(f64::NAN); n]),
+            dist: vec![0.0; n + 1 + SCAN_LANES],
             fresh: Vec::with_capacity(n),
             flipped: false,
             edges: Vec::new(),
@@ -745,14 +781,14 @@ impl Tracker {
                     .filter(|&(_, p)| (e.lo..=e.hi).contains(&p))
                     .min_by(|a, b| (a.1 - e.theta).abs().total_cmp(&(b.1 - e.theta).abs()))
                     .map(|(o, _)| o)
-                    .cloned()
+                    .copied()
                     .unwrap_or(TrackedEdge {
                         rising: e.rising,
                         lo: e.lo,
                         hi: e.hi,
-                        history: Vec::new(),
-                        slopes: Vec::new(),
-                        roots: Vec::new(),
+                        history: Recent::EMPTY,
+                        slopes: Recent::EMPTY,
+                        roots: Recent::EMPTY,
                     });
                 tracked.lo = e.lo;
                 tracked.hi = e.hi;
@@ -826,7 +862,7 @@ impl Tracker {
         let v = self.values[j];
         // −∞ (a fall) is re-checked by the turn-by-turn refresh.
         self.reach_sign[j] = if v.is_finite() {
-            or_none(v.abs() / self.rate)
+            stored_reach(v.abs() / self.rate)
         } else {
             f64::INFINITY
         };
@@ -849,7 +885,7 @@ impl Tracker {
         if !a.is_finite() || !b.is_finite() || !(watched(k, a) || watched(k + 1, b)) {
             return f64::INFINITY;
         }
-        or_none((a - b).abs() / self.rate)
+        stored_reach((a - b).abs() / self.rate)
     }
 
     /// Check every grid certificate at this `ω0`, refreshing each point
@@ -900,19 +936,31 @@ impl Tracker {
     /// The first grid point from `from` on whose sign, or comparison with
     /// its right neighbour, is no longer covered by its reach at the
     /// distances `dist` (a comparison of two values of this `ω0` is exact).
+    ///
+    /// This sweeps the whole grid at least once per `ω0`: it tests
+    /// [`SCAN_LANES`] points at a time without branches, into a bit mask,
+    /// which the compiler turns into vector code, reading past the grid
+    /// into the padding (distance 0: never expired).
     fn first_expired(&self, from: usize) -> Option<usize> {
         let n = self.thetas.len();
-        let dist = self.dist.get(from..=n)?;
-        let signs = self.reach_sign.get(from..n)?;
-        let pairs = self.reach_pair.get(from..n)?;
-        dist.windows(2)
-            .zip(signs.iter().zip(pairs))
-            .position(|(d, (&sign, &pair))| {
-                let both = d[0] + d[1];
-                // Without short circuits: the loop stays branch-free.
-                (d[0] > 0.0) & (d[0] >= sign) | (both > 0.0) & (both >= pair)
-            })
-            .map(|i| i + from)
+        let mut start = from;
+        while start < n {
+            let d = self.dist.get(start..=start + SCAN_LANES)?;
+            let signs = self.reach_sign.get(start..start + SCAN_LANES)?;
+            let pairs = self.reach_pair.get(start..start + SCAN_LANES)?;
+            let mut mask = 0u32;
+            for i in 0..SCAN_LANES {
+                // `d > 0 && d >= reach`, the reaches being positive
+                // (`stored_reach`).
+                let expired = (d[i] >= signs[i]) | (d[i] + d[i + 1] >= pairs[i]);
+                mask |= u32::from(expired) << i;
+            }
+            if mask != 0 {
+                return Some(start + mask.trailing_zeros() as usize);
+            }
+            start += SCAN_LANES;
+        }
+        None
     }
 
     /// The hidden maxima of candidate `k` at or below zero: each stays so
@@ -1022,7 +1070,7 @@ impl Tracker {
                 return Err(Changed);
             };
             taken[i] = true;
-            let mut edge = self.edges[i].clone();
+            let mut edge = self.edges[i];
             edge.lo = lo;
             edge.hi = hi;
             edges.push((predicted[i], edge));
@@ -1095,7 +1143,7 @@ impl Tracker {
             }
             previous = theta;
             if last.is_finite() {
-                push_last(&mut e.roots, (w0, last), 3);
+                e.roots.push((w0, last));
             }
             e.record(w0, theta, slope);
         }
@@ -1166,8 +1214,14 @@ fn refine(
         if !fx.is_finite() {
             return None;
         }
-        let at = buf[..len].partition_point(|p| p.0 < x);
-        buf.copy_within(at..len, at + 1);
+        // Insertion into the sorted points (at most MAX_EDGE_STEPS + 1), before
+        // any at the same θ0, as a binary search for the first `≥ x` would
+        // (`x` is finite: clamped, and a non-finite secant step returned).
+        let mut at = len;
+        while at > 0 && buf[at - 1].0 >= x {
+            buf[at] = buf[at - 1];
+            at -= 1;
+        }
         buf[at] = (x, fx);
         len += 1;
         let points = &buf[..len];
@@ -1202,13 +1256,17 @@ fn refine(
     None
 }
 
-/// A reach that cannot be told (NaN: a zero margin under a zero rate bound)
-/// is none.
-fn or_none(reach: f64) -> f64 {
+/// A reach as stored. One that cannot be told (NaN: a zero margin under a
+/// zero rate bound) is none, and a distance of 0 (a value of this `ω0`) is
+/// always covered, so none is the least positive `f64`: for a distance
+/// `d ≥ 0`, `d >= stored_reach(r)` is then `d > 0 && d >= r` (`r` not NaN),
+/// one comparison in [`Tracker::first_expired`] instead of two.
+fn stored_reach(reach: f64) -> f64 {
+    let least = f64::from_bits(1);
     if reach.is_nan() {
-        f64::NEG_INFINITY
+        least
     } else {
-        reach
+        reach.max(least)
     }
 }
 
