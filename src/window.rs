@@ -34,15 +34,19 @@
 //!
 //! - **Grid signs and the local-maximum pattern** are kept from the last
 //!   evaluation of each grid point, at `ω0'`, together with a bound
-//!   `L ≥ |∂M/∂ω0|` (twice the largest rate any grid point has shown in this
-//!   chunk). A stored `M_j` keeps its sign while `|M_j| > L |ω0 − ω0'|`, and a
-//!   comparison `M_j ≥ M_k` holds while `|M_j − M_k| > L (|ω0 − ω0'_j| +
-//!   |ω0 − ω0'_k|)`; each is stored as its reach (`|M_j| / L`,
-//!   `|M_j − M_k| / L`), and a point whose reach no longer covers `ω0` is
-//!   evaluated again, until none is left and `L` is stable. One grid point
-//!   per `ω0`, in turn, is evaluated anyway (which also refreshes `L` and
-//!   re-checks points at −∞). Each solve starts from the point's last root
-//!   moved by its drift in `ω0`.
+//!   `L_j ≥ |∂M/∂ω0|` at each point: twice the largest rate that point or
+//!   either neighbour has shown in this chunk, and at least a quarter
+//!   ([`LOCAL_RATE_SPAN`]) of `L`, twice the largest any grid point has
+//!   shown (docs/model.md §4.5: next to an edge the margin moves far more
+//!   slowly in `ω0` than deep inside or outside the window). A stored `M_j`
+//!   keeps its sign while `|M_j| > L_j |ω0 − ω0'|`, and a comparison
+//!   `M_j ≥ M_k` holds while `|M_j − M_k| > max(L_j, L_k) (|ω0 − ω0'_j| +
+//!   |ω0 − ω0'_k|)`; each is stored as its reach (`|M_j| / L_j`,
+//!   `|M_j − M_k| / max(L_j, L_k)`), and a point whose reach no longer covers
+//!   `ω0` is evaluated again, until none is left and `L` is stable. One grid
+//!   point per `ω0`, in turn, is evaluated anyway (which also refreshes the
+//!   bounds and re-checks points at −∞). Each solve starts from the point's
+//!   last root moved by its drift in `ω0`.
 //! - **A maximised hidden maximum** `M* ≤ 0` stays non-positive while
 //!   `M* + L |ω0 − ω0'| < 0`.
 //! - **A changed grid sign or local-maximum pattern** (an edge crossed a
@@ -201,6 +205,11 @@ pub const BAND_CHUNK: usize = 512;
 
 /// The bound on `|∂M/∂ω0|` is this many times the largest rate seen.
 const RATE_SAFETY: f64 = 2.0;
+
+/// A grid point's own rate bound (module docs) is at least the chunk's
+/// bound divided by this: its certificates reach at most this many times
+/// farther than the chunk's bound alone would let them.
+const LOCAL_RATE_SPAN: f64 = 4.0;
 
 /// Secant steps allowed per edge before the full scan takes over.
 const MAX_EDGE_STEPS: usize = 8;
@@ -680,8 +689,13 @@ struct Tracker {
     fresh: Vec<usize>,
     flipped: bool,
     edges: Vec<TrackedEdge>,
-    /// Bound on `|∂M/∂ω0|` (J per rad/s).
+    /// Bound on `|∂M/∂ω0|` (J per rad/s): `RATE_SAFETY` times the largest
+    /// rate any grid point has shown in this chunk.
     rate: f64,
+    /// Per grid point, `RATE_SAFETY` times the largest rate it has shown,
+    /// and the bound its certificates use ([`Tracker::set_local`]).
+    rates: Vec<f64>,
+    local: Vec<f64>,
     /// Full scans done; continuation starts after two (the second measures
     /// `rate`).
     scans: u32,
@@ -724,6 +738,8 @@ impl Tracker {
             flipped: false,
             edges: Vec::new(),
             rate: 0.0,
+            rates: vec![0.0; n],
+            local: vec![0.0; n],
             scans: 0,
             regular: false,
             cursor: 0,
@@ -761,9 +777,7 @@ impl Tracker {
         for &(j, _) in &scan.candidates {
             self.is_candidate[j] = true;
         }
-        for j in 0..self.thetas.len() {
-            self.update_reach(j);
-        }
+        self.update_all_reaches();
         // An edge continues the old one of its direction whose prediction is
         // nearest to it inside its cell: it keeps the history that the
         // extrapolation needs (an edge that moves more per ω0 than a short
@@ -804,12 +818,49 @@ impl Tracker {
     /// Store a fresh grid value, raising the rate bound by what it shows.
     fn observe(&mut self, j: usize, m: f64, w0: f64) {
         let (old, dw) = (self.values[j], (w0 - self.at[j]).abs());
+        let mut raised = false;
         if old.is_finite() && m.is_finite() && dw > 0.0 {
-            self.rate = self.rate.max(RATE_SAFETY * (m - old).abs() / dw);
+            let shown = RATE_SAFETY * (m - old).abs() / dw;
+            self.rate = self.rate.max(shown);
+            if shown > self.rates[j] {
+                self.rates[j] = shown;
+                raised = true;
+            }
         }
         self.values[j] = m;
         self.at[j] = w0;
-        self.update_reach(j);
+        let n = self.thetas.len();
+        // A raised bound of `j` raises its neighbours' too, and with them
+        // their signs' reaches and the comparisons they take part in. (A
+        // raised chunk bound is caught by `check_grid`, which then
+        // recomputes every reach.)
+        let (signs, pairs) = if raised {
+            for k in j.saturating_sub(1)..(j + 2).min(n) {
+                self.set_local(k);
+            }
+            (
+                j.saturating_sub(1)..(j + 2).min(n),
+                j.saturating_sub(2)..(j + 2).min(n),
+            )
+        } else {
+            (j..j + 1, j.saturating_sub(1)..j + 1)
+        };
+        for k in signs {
+            self.reach_sign[k] = self.sign_reach(k);
+        }
+        for k in pairs {
+            self.reach_pair[k] = self.pair_reach(k);
+        }
+    }
+
+    /// The bound on `|∂M/∂ω0|` at grid point `j` (module docs): the largest
+    /// rate bound of `j` and its two neighbours, and at least the chunk's
+    /// bound over [`LOCAL_RATE_SPAN`].
+    fn set_local(&mut self, j: usize) {
+        let n = self.thetas.len();
+        self.local[j] = self.rates[j.saturating_sub(1)..(j + 2).min(n)]
+            .iter()
+            .fold(self.rate / LOCAL_RATE_SPAN, |a, &b| a.max(b));
     }
 
     /// Evaluate grid point `j` again; a changed sign is marked in `flipped`,
@@ -856,20 +907,28 @@ impl Tracker {
         self.guessed_at[j] = w0;
     }
 
-    /// Recompute the reaches of grid point `j`'s certificates (after its
-    /// value or the rate bound changed).
-    fn update_reach(&mut self, j: usize) {
+    /// Recompute every local rate bound and every reach (after a full scan,
+    /// or when the chunk's rate bound rose).
+    fn update_all_reaches(&mut self) {
+        let n = self.thetas.len();
+        for j in 0..n {
+            self.set_local(j);
+        }
+        for j in 0..n {
+            self.reach_sign[j] = self.sign_reach(j);
+            self.reach_pair[j] = self.pair_reach(j);
+        }
+    }
+
+    /// The reach of grid point `j`'s sign certificate, `|M_j| / L_j`.
+    fn sign_reach(&self, j: usize) -> f64 {
         let v = self.values[j];
         // −∞ (a fall) is re-checked by the turn-by-turn refresh.
-        self.reach_sign[j] = if v.is_finite() {
-            stored_reach(v.abs() / self.rate)
+        if v.is_finite() {
+            stored_reach(v.abs() / self.local[j])
         } else {
             f64::INFINITY
-        };
-        if j >= 1 {
-            self.reach_pair[j - 1] = self.pair_reach(j - 1);
         }
-        self.reach_pair[j] = self.pair_reach(j);
     }
 
     /// The reach of the comparison of grid points `k` and `k + 1`, where
@@ -885,7 +944,9 @@ impl Tracker {
         if !a.is_finite() || !b.is_finite() || !(watched(k, a) || watched(k + 1, b)) {
             return f64::INFINITY;
         }
-        stored_reach((a - b).abs() / self.rate)
+        // Each value moves at most by its own bound, so the larger serves.
+        let rate = self.local[k].max(self.local[k + 1]);
+        stored_reach((a - b).abs() / rate)
     }
 
     /// Check every grid certificate at this `ω0`, refreshing each point
@@ -899,13 +960,10 @@ impl Tracker {
         evaluations: &mut u32,
     ) -> Result<(), Changed> {
         let w0 = td.omega0_rad_s;
-        let n = self.thetas.len();
         loop {
             if self.rate != rate {
                 rate = self.rate;
-                for j in 0..n {
-                    self.update_reach(j);
-                }
+                self.update_all_reaches();
             }
             // `dist[j] = |ω0 − ω0'_j|`, with a 0 after the last point (whose
             // comparison on the right has infinite reach).
@@ -924,8 +982,10 @@ impl Tracker {
                     self.dist[k + 1] = 0.0;
                 }
                 self.dist[k] = 0.0;
-                // The comparison on the left of `k` moved with it.
-                from = k.saturating_sub(1);
+                // The comparison on the left of `k` moved with it, and the
+                // refresh may have raised the local bounds of `k − 1` (whose
+                // comparison on its left then reaches less far too).
+                from = k.saturating_sub(2);
             }
             if self.rate == rate {
                 return Ok(());
