@@ -194,6 +194,48 @@ impl BalanceBody {
         self.weight_n * (self.r_m * (self.cos_b - cos_theta) - self.heel_m * (theta - self.b))
     }
 
+    /// `∂/∂θ` and `∂/∂ω` of the two slacks of [`BalanceBody::slacks`] at
+    /// `(θi, ωi)`, stop first, in the same branches (`sin_theta_i` is
+    /// `sin θi`): each slack is `±V(θ) ± K(ω)` plus a constant, with
+    /// `V_toe' = m g (r sin θ + dt)`, `V_heel' = m g (r sin θ − dh)`,
+    /// `K' = Ia ω`. Within a branch each is smooth, with
+    /// `|∂²/∂θ²| ≤ m g r` and `|∂²/∂ω²| = Ia`.
+    pub(crate) fn slack_slopes(
+        &self,
+        rule: BalanceRule,
+        theta_i: f64,
+        omega_i: f64,
+        sin_theta_i: f64,
+    ) -> [(f64, f64); 2] {
+        let (a, b) = (self.a, self.b);
+        let dk = self.ia_kg_m2 * omega_i;
+        let dvt = self.weight_n * (self.r_m * sin_theta_i + self.toe_m);
+        let dvh = self.weight_n * (self.r_m * sin_theta_i - self.heel_m);
+        let sided = |keep: bool, dv: f64| if keep { dv } else { -dv };
+        match rule {
+            BalanceRule::Capture => {
+                if omega_i >= 0.0 {
+                    [
+                        (sided(theta_i <= b, dvh), -dk),
+                        (sided(theta_i >= a, dvt), dk),
+                    ]
+                } else {
+                    [
+                        (sided(theta_i >= a, dvt), -dk),
+                        (sided(theta_i <= b, dvh), dk),
+                    ]
+                }
+            }
+            BalanceRule::Paper => {
+                if omega_i > 0.0 {
+                    [(sided(theta_i <= b, dvh), -dk), (-dvh, dk)]
+                } else {
+                    [(sided(theta_i >= a, dvt), -dk), (-dvt, dk)]
+                }
+            }
+        }
+    }
+
     /// Kinetic energy of rotation about the ankle, `½ Ia ω²` (J).
     pub fn kinetic(&self, omega: f64) -> f64 {
         0.5 * self.ia_kg_m2 * omega * omega

@@ -71,9 +71,12 @@ pub struct Impact {
 
 /// Everything eqs. 1–3 and the feet-stop conditions give for a trial `ωi`.
 #[derive(Debug, Clone, Copy)]
-struct Trial {
+pub(crate) struct Trial {
     theta_i: f64,
     theta_avg: f64,
+    /// `sin θavg`, `cos θavg` (for `∂f/∂θ0`, [`Trial::lean_derivative`]).
+    sin_avg: f64,
+    cos_avg: f64,
     vx_i: f64,
     vy_i: f64,
     jx: f64,
@@ -144,6 +147,13 @@ impl Frame {
         }
     }
 
+    /// `sin θi` at the impact root `omega_i` of `input` (whose frame this
+    /// is), as [`Frame::sin_cos`] gives it.
+    pub(crate) fn sin_theta_i(&self, input: &ImpactInput, omega_i: f64) -> f64 {
+        self.sin_cos(theta_i_turn(input, omega_i), theta_i(input, omega_i))
+            .0
+    }
+
     /// `cos θi` at the impact root `omega_i` of `input` (whose frame this
     /// is), as [`Frame::sin_cos`] gives it.
     pub(crate) fn cos_theta_i(&self, input: &ImpactInput, omega_i: f64) -> f64 {
@@ -190,6 +200,8 @@ fn trial(input: &ImpactInput, frame: &Frame, omega_i: f64) -> Trial {
     Trial {
         theta_i,
         theta_avg,
+        sin_avg: sa,
+        cos_avg: ca,
         vx_i,
         vy_i,
         jx,
@@ -283,6 +295,54 @@ fn root_from(
         .or_else(|| root(input, frame, estimate_with(input, frame, quarter_turn_cos)))
 }
 
+/// [`root_from`], with the last trial of the plain Newton steps that found
+/// the root and the step taken from it (`None` when the bracketed search
+/// found it): what [`Trial::lean_derivative`] needs.
+pub(crate) fn root_from_with_last(
+    input: &ImpactInput,
+    frame: &Frame,
+    guess: Option<f64>,
+    quarter_turn_cos: f64,
+) -> Solved {
+    let never = |_: &Trial, _, _, _, _| None::<std::convert::Infallible>;
+    let solve = |g: f64| match newton_last(input, frame, g, never) {
+        Ok(never) => match never {},
+        Err(solved) => solved,
+    };
+    if let Some(g) = guess {
+        let solved = solve(g);
+        if solved.0.is_some() {
+            return solved;
+        }
+    }
+    solve(estimate_with(input, frame, quarter_turn_cos))
+}
+
+impl Trial {
+    /// `∂f/∂θ0` at this trial's `ωi` (N m s per rad): from the closed form of
+    /// the residual ([`estimate_error_bound`]), in which the lean enters only
+    /// through `φ + ε = θavg`, `−m r (vx0 sin θavg + c cos θavg)`.
+    pub(crate) fn lean_derivative(&self, input: &ImpactInput) -> f64 {
+        let c = vertical_change_at_rest(input);
+        -input.mass_kg * input.r_m * (input.vx0_m_s * self.sin_avg + c * self.cos_avg)
+    }
+
+    /// `f'(ωi)` at this trial (kg m²).
+    pub(crate) fn slope(&self) -> f64 {
+        self.slope
+    }
+}
+
+/// `A = m r (|vx0| + |g Δt − vy0|)`: bounds `|∂f/∂θ0|`, `|∂²f/∂θ0²|` and
+/// `|∂²f/∂θ0 ∂ωi| / (Δt/4)` for every lean and `ωi` (the closed form of
+/// [`estimate_error_bound`]), and [`curvature_bound`] bounds `|∂²f/∂ωi²|`:
+/// what the tangent of `model::Touchdown::margin_tangent` rests on.
+pub(crate) fn lean_terms(input: &ImpactInput, omega: f64) -> (f64, f64) {
+    let a =
+        input.mass_kg * input.r_m * (input.vx0_m_s.abs() + vertical_change_at_rest(input).abs());
+    (a, curvature_bound(input, omega))
+}
+
 /// Only `(ωi, θi)`, skipping the impulses: the window search's hot path.
 pub fn post_impact_state(input: &ImpactInput, guess: Option<f64>) -> Option<(f64, f64)> {
     post_impact_state_with(input, guess, quarter_turn_cos(input))
@@ -332,8 +392,23 @@ fn newton<R>(
     input: &ImpactInput,
     frame: &Frame,
     guess: f64,
-    mut early: impl FnMut(&Trial, f64, f64, f64, u32) -> Option<R>,
+    early: impl FnMut(&Trial, f64, f64, f64, u32) -> Option<R>,
 ) -> Result<R, Option<f64>> {
+    newton_last(input, frame, guess, early).map_err(|(root, _)| root)
+}
+
+/// A solve's root (`None`: none found) and, when plain Newton ended it, its
+/// last trial and the step taken from there.
+type Solved = (Option<f64>, Option<(Trial, f64)>);
+
+/// [`newton`], with the last trial and the step taken from it when plain
+/// Newton ended the solve (the root is then that trial's `ωi` less the step).
+fn newton_last<R>(
+    input: &ImpactInput,
+    frame: &Frame,
+    guess: f64,
+    mut early: impl FnMut(&Trial, f64, f64, f64, u32) -> Option<R>,
+) -> Result<R, Solved> {
     let mut w = guess;
     let mut iterations = 0u32;
     // Plain Newton first: the residual is smooth with slope ≈ Icm + m r² > 0
@@ -342,7 +417,7 @@ fn newton<R>(
         let t = trial(input, frame, w);
         iterations += 1;
         if t.residual == 0.0 {
-            return Err(Some(w));
+            return Err((Some(w), Some((t, 0.0))));
         }
         if t.slope <= 0.0 {
             break;
@@ -351,7 +426,7 @@ fn newton<R>(
         let from = w;
         w -= step;
         if step.abs() <= NEWTON_LAST_STEP {
-            return Err(Some(w));
+            return Err((Some(w), Some((t, step))));
         }
         if (w - guess).abs() > MAX_BRACKET_HALF_WIDTH {
             break;
@@ -360,7 +435,7 @@ fn newton<R>(
             return Ok(r);
         }
     }
-    Err(bracketed(input, frame, guess))
+    Err((bracketed(input, frame, guess), None))
 }
 
 /// Largest Kantorovich number `h = |f''|max · |step| / f'` at which a cold

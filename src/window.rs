@@ -34,11 +34,12 @@
 //!
 //! - **Grid signs and the local-maximum pattern** are kept from the last
 //!   evaluation of each grid point, at `ω0'`, together with a bound
-//!   `L_j ≥ |∂M/∂ω0|` at each point: twice the largest rate that point or
-//!   either neighbour has shown in this chunk, and at least a quarter
-//!   ([`LOCAL_RATE_SPAN`]) of `L`, twice the largest any grid point has
-//!   shown (docs/model.md §4.5: next to an edge the margin moves far more
-//!   slowly in `ω0` than deep inside or outside the window). A stored `M_j`
+//!   `L_j ≥ |∂M/∂ω0|` at each point: under `capture`, twice the largest
+//!   rate that point or either neighbour has shown in this chunk, and at
+//!   least a quarter ([`LOCAL_RATE_SPAN`]) of `L`, twice the largest any grid
+//!   point has shown (docs/model.md §4.5: next to an edge the margin moves
+//!   far more slowly in `ω0` than deep inside or outside the window); under
+//!   `paper`, whose margin jumps where `ωi = 0`, `L` itself. A stored `M_j`
 //!   keeps its sign while `|M_j| > L_j |ω0 − ω0'|`, and a comparison
 //!   `M_j ≥ M_k` holds while `|M_j − M_k| > max(L_j, L_k) (|ω0 − ω0'_j| +
 //!   |ω0 − ω0'_k|)`; each is stored as its reach (`|M_j| / L_j`,
@@ -56,9 +57,13 @@
 //!   cells) is taken by the one tracked edge of its direction predicted
 //!   inside it.
 //! - **Each edge** is predicted by quadratic extrapolation in `ω0` of its last
-//!   three positions (its impact root likewise, as the warm start), then
-//!   refined by secant steps starting with the slope `∂M/∂θ0` carried from
-//!   the last `ω0`. Every step lands a quarter of the tolerance beyond its
+//!   three positions (its impact root likewise, as the warm start), and the
+//!   margin evaluated there with its tangent along `θ0`
+//!   ([`Touchdown::margin_tangent`]): where the tangent's error bound
+//!   certifies the margin's signs a quarter of the tolerance either side of
+//!   the tangent's root, that root is the edge ([`tangent_edge`]). Otherwise
+//!   it is refined by secant steps starting with the slope `∂M/∂θ0` carried
+//!   from the last `ω0`. Every step lands a quarter of the tolerance beyond its
 //!   estimate, so that two evaluations soon straddle the edge: it is
 //!   accepted only inside a bracket `[a, b]` with `M(a) ≤ 0 < M(b)` (or the
 //!   reverse) of width at most [`BAND_EDGE_TOL_RAD`], inside the grid cell
@@ -81,7 +86,7 @@
 use serde::Serialize;
 
 use crate::balance::BalanceRule;
-use crate::model::Touchdown;
+use crate::model::{Tangent, Touchdown};
 use crate::problem::Problem;
 use crate::roots;
 
@@ -528,7 +533,7 @@ fn band_chunk(
     omegas: &[f64],
     settings: &WindowSettings,
 ) -> Vec<Window> {
-    let mut tracker = Tracker::new(settings);
+    let mut tracker = Tracker::new(settings, rule);
     omegas
         .iter()
         .map(|&w0| tracker.window(&Touchdown::from_omega0(problem, rule, w0)))
@@ -696,6 +701,12 @@ struct Tracker {
     /// and the bound its certificates use ([`Tracker::set_local`]).
     rates: Vec<f64>,
     local: Vec<f64>,
+    /// Whether the per-point bounds are used: only for `capture`, whose
+    /// margin is continuous. The `paper` margin jumps where `ωi = 0`
+    /// (docs/model.md §4.5), where no rate bound holds; there a stale value
+    /// next to a jump outlived its change under per-point bounds, so that
+    /// rule keeps the chunk's bound alone.
+    per_point: bool,
     /// Full scans done; continuation starts after two (the second measures
     /// `rate`).
     scans: u32,
@@ -718,7 +729,7 @@ fn padded(mut reaches: Vec<f64>) -> Vec<f64> {
 }
 
 impl Tracker {
-    fn new(settings: &WindowSettings) -> Self {
+    fn new(settings: &WindowSettings, rule: BalanceRule) -> Self {
         let thetas = grid(settings);
         let n = thetas.len();
         Tracker {
@@ -740,6 +751,7 @@ impl Tracker {
             rate: 0.0,
             rates: vec![0.0; n],
             local: vec![0.0; n],
+            per_point: rule == BalanceRule::Capture,
             scans: 0,
             regular: false,
             cursor: 0,
@@ -824,7 +836,7 @@ impl Tracker {
             self.rate = self.rate.max(shown);
             if shown > self.rates[j] {
                 self.rates[j] = shown;
-                raised = true;
+                raised = self.per_point;
             }
         }
         self.values[j] = m;
@@ -925,7 +937,12 @@ impl Tracker {
         let v = self.values[j];
         // −∞ (a fall) is re-checked by the turn-by-turn refresh.
         if v.is_finite() {
-            stored_reach(v.abs() / self.local[j])
+            let rate = if self.per_point {
+                self.local[j]
+            } else {
+                self.rate
+            };
+            stored_reach(v.abs() / rate)
         } else {
             f64::INFINITY
         }
@@ -945,7 +962,11 @@ impl Tracker {
             return f64::INFINITY;
         }
         // Each value moves at most by its own bound, so the larger serves.
-        let rate = self.local[k].max(self.local[k + 1]);
+        let rate = if self.per_point {
+            self.local[k].max(self.local[k + 1])
+        } else {
+            self.rate
+        };
         stored_reach((a - b).abs() / rate)
     }
 
@@ -1187,17 +1208,35 @@ impl Tracker {
         let mut previous = f64::NEG_INFINITY;
         for e in &mut self.edges {
             let (predicted, slope) = e.predict(w0);
+            if !predicted.is_finite() {
+                return Err(Changed);
+            }
             let mut last = e.root_guess(w0);
-            let mut f = |t: f64| {
-                *evaluations += 1;
-                let s = td.margin(t, last.is_finite().then_some(last));
-                if s.omega_i_rad_s.is_finite() {
-                    last = s.omega_i_rad_s;
+            // The first evaluation, with the margin's tangent: where its
+            // bound certifies a bracket, that is the edge.
+            let x0 = predicted.clamp(e.lo, e.hi);
+            *evaluations += 1;
+            let (s0, tangent) = td.margin_tangent(x0, last.is_finite().then_some(last));
+            if s0.omega_i_rad_s.is_finite() {
+                last = s0.omega_i_rad_s;
+            }
+            let certified = tangent
+                .and_then(|t| tangent_edge(x0, s0.margin_j, &t, e.rising, (e.lo, e.hi), tol));
+            let (theta, slope) = match certified {
+                Some(edge) => edge,
+                None => {
+                    let mut f = |t: f64| {
+                        *evaluations += 1;
+                        let s = td.margin(t, last.is_finite().then_some(last));
+                        if s.omega_i_rad_s.is_finite() {
+                            last = s.omega_i_rad_s;
+                        }
+                        s.margin_j
+                    };
+                    let first = (x0, s0.margin_j);
+                    refine(&mut f, first, slope, e.rising, (e.lo, e.hi), tol).ok_or(Changed)?
                 }
-                s.margin_j
             };
-            let (theta, slope) =
-                refine(&mut f, predicted, slope, e.rising, (e.lo, e.hi), tol).ok_or(Changed)?;
             if theta.is_nan() || theta <= previous {
                 return Err(Changed);
             }
@@ -1229,15 +1268,12 @@ impl Tracker {
 /// saw more than one sign change.
 fn refine(
     f: &mut impl FnMut(f64) -> f64,
-    predicted: f64,
+    first: (f64, f64),
     slope: f64,
     rising: bool,
     (lo, hi): (f64, f64),
     tol: f64,
 ) -> Option<(f64, f64)> {
-    if !predicted.is_finite() {
-        return None;
-    }
     let inside = |v: f64| v > 0.0;
     // The direction from a point towards the edge.
     let towards = |v: f64| if inside(v) != rising { 1.0 } else { -1.0 };
@@ -1246,10 +1282,7 @@ fn refine(
     // for every edge of every window of a band.
     let mut buf = [(0.0f64, 0.0f64); MAX_EDGE_STEPS + 1];
     let mut len = 0usize;
-    let mut prev = {
-        let x = predicted.clamp(lo, hi);
-        (x, f(x))
-    };
+    let mut prev = first;
     if !prev.1.is_finite() {
         return None;
     }
@@ -1314,6 +1347,47 @@ fn refine(
         x = next;
     }
     None
+}
+
+/// The edge of `{M > 0}` near `x0` (rising: `M ≤ 0` below it) from the
+/// margin `m0` there and its [`Tangent`], with no further evaluation
+/// (docs/model.md §4.5, "Edges"): when the tangent's error bound certifies
+/// the signs of the margin at `xe ± tol/4` around the tangent's root `xe`
+/// (a bracket of width `tol/2` inside `[lo, hi]`), the bracket's end inside
+/// the window (certified to balance), with the slope; else `None`.
+fn tangent_edge(
+    x0: f64,
+    m0: f64,
+    t: &Tangent,
+    rising: bool,
+    (lo, hi): (f64, f64),
+    tol: f64,
+) -> Option<(f64, f64)> {
+    let xe = x0 - m0 / t.slope;
+    let (a, b) = (xe - 0.25 * tol, xe + 0.25 * tol);
+    if a < lo || b > hi || a.is_nan() || b.is_nan() {
+        return None;
+    }
+    // The margin at `y` lies within `bound(y)` of the tangent's value.
+    let bound = |y: f64| {
+        let d = y - x0;
+        if d.abs() <= t.reach {
+            t.curvature * d * d + t.spread * d.abs() + t.floor
+        } else {
+            f64::INFINITY
+        }
+    };
+    let value = |y: f64| m0 + t.slope * (y - x0);
+    let (va, vb) = (value(a), value(b));
+    let (ba, bb) = (bound(a), bound(b));
+    // The bracket's end inside the window is the edge returned: certified to
+    // balance, within a quarter of the tolerance of the tangent's root.
+    let (certified, inside) = if rising {
+        (va < -ba && vb > bb, b)
+    } else {
+        (va > ba && vb < -bb, a)
+    };
+    certified.then_some((inside, t.slope))
 }
 
 /// A reach as stored. One that cannot be told (NaN: a zero margin under a

@@ -180,9 +180,10 @@ fn continuation_band_equals_the_full_scan_on_the_paper_problems() {
             let (cont, full) = band_matches_full_scan(&p, rule, 1000, &settings, name);
             eprintln!("{name} {rule:?}: {cont:.2} evaluations per window (full scan {full:.2})");
             // The speed aim (≤ 1.5 µs a window at ~130 ns an evaluation)
-            // needs about 11 evaluations a window; measured 5.8–7.2 here
-            // with per-point rate bounds (6.2–7.8 before; 59–86 for the
-            // full scan). 12 flags a regression.
+            // needs about 11 evaluations a window; measured 4.2–5.8 here
+            // with edges from one evaluation's tangent and per-point rate
+            // bounds under `capture` (6.2–7.8 before; 59–86 for the full
+            // scan). 12 flags a regression.
             assert!(
                 cont < 12.0,
                 "{name} {rule:?}: {cont} evaluations per window"
@@ -205,8 +206,8 @@ fn continuation_band_follows_windows_narrower_than_the_grid() {
         // The narrow window moves ~1.7e-4 rad per ω0, more than its width
         // allows a stale prediction to miss by; a full scan must hand each
         // edge its history (docs/model.md §4.5), or every ω0 is a full scan
-        // (126 evaluations a window under `paper` before). Measured 6.0–6.1
-        // with per-point rate bounds (6.8–6.9 before); 12 flags a regression.
+        // (126 evaluations a window under `paper` before). Measured 4.1–5.3
+        // with tangent edges (6.8–6.9 before); 12 flags a regression.
         assert!(
             cont < 12.0,
             "tiny feet {rule:?}: {cont} evaluations per window"
