@@ -947,14 +947,8 @@ mod tests {
                 if !crosses {
                     continue;
                 }
-                for _ in 0..60 {
-                    let m = 0.5 * (a + b);
-                    if (gap(m) < 0.0) == (gap(a) < 0.0) {
-                        a = m;
-                    } else {
-                        b = m;
-                    }
-                }
+                let below = gap(a) < 0.0;
+                (a, b) = narrow(a, b, |m| (gap(m) < 0.0) == below);
                 for e in -15..=-4 {
                     let dist = 10f64.powi(e);
                     thetas.extend([a - dist, b + dist]);
@@ -1005,6 +999,20 @@ mod tests {
         );
     }
 
+    /// `[a, b]` halved 60 times around the point where `like_a` stops
+    /// holding (it holds at `a`, not at `b`).
+    fn narrow(mut a: f64, mut b: f64, like_a: impl Fn(f64) -> bool) -> (f64, f64) {
+        for _ in 0..60 {
+            let m = 0.5 * (a + b);
+            if like_a(m) {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        (a, b)
+    }
+
     /// The leans the outcome tests try on `td`: a 0.01 rad grid over
     /// `±grid/100` rad, every window edge and points 1e-15…1e-2 rad either
     /// side of it, and likewise around every switch of a fall's direction
@@ -1036,14 +1044,7 @@ mod tests {
             if sa == sb || b <= a {
                 continue;
             }
-            for _ in 0..60 {
-                let m = 0.5 * (a + b);
-                if side(m) == Some(sa) {
-                    a = m;
-                } else {
-                    b = m;
-                }
-            }
+            (a, b) = narrow(a, b, |m| side(m) == Some(sa));
             for e in -15..=-2 {
                 let dist = 10f64.powi(e);
                 thetas.extend([a - dist, b + dist]);
