@@ -331,6 +331,23 @@ impl Trial {
     pub(crate) fn slope(&self) -> f64 {
         self.slope
     }
+
+    /// The rounding allowance of [`Trial::slope`] (kg m²), as
+    /// [`newton_error_bound`] allows it: 1e-13 of the magnitudes that enter
+    /// the slope.
+    pub(crate) fn slope_rounding(&self, input: &ImpactInput, omega_i: f64) -> f64 {
+        let ImpactInput {
+            mass_kg: m,
+            icm_kg_m2: icm,
+            r_m: r,
+            impact_duration_s: dt,
+            ..
+        } = *input;
+        1e-13
+            * (icm
+                + m * r * r * (2.0 + omega_i.abs() * dt)
+                + r * (self.jx.abs() + self.jy.abs()) * dt)
+    }
 }
 
 /// `A = m r (|vx0| + |g Δt − vy0|)`: bounds `|∂f/∂θ0|`, `|∂²f/∂θ0²|` and

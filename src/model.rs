@@ -421,8 +421,10 @@ impl Touchdown {
     /// `S_θ = m g (r + max(dt, dh))`, `S_ω = Ia (|ωi| + D)`. The slope is
     /// computed from the last Newton trial, at most `2 |step|` from the root;
     /// its error is bounded by the same terms' `ω`-derivatives times that.
-    /// Rounding is allowed for as in the early verdicts: 1e-12 of the
-    /// energies involved, for each of the two margins.
+    /// Rounding is allowed 1e-12 of the energies involved for each of the
+    /// two margins (twice the early verdicts' allowance for one pair of
+    /// evaluations); this also covers the computed roots' own error (about
+    /// 1e-14 rad/s after Newton's last step, some 3e-11 J, under 1 % of it).
     pub fn margin_tangent(
         &self,
         theta0_rad: f64,
@@ -490,9 +492,12 @@ impl Touchdown {
         // `F2` on every `ωi` within `off + span` of the trial's, itself within
         // `|step|` of `w`.
         let (a_bound, f2) = impact::lean_terms(input, w.abs() + 2.0 * span + off);
-        let slope_round = 1e-13 * (input.icm_kg_m2 + input.mass_kg * input.r_m * input.r_m);
-        let s_lo = t.slope() - f2 * (off + span) - slope_round;
-        let s_hi = t.slope() + f2 * (off + span) + slope_round;
+        // `f_ω` moves by at most `F2` per rad/s of `ωi` and by `A Δt/4` per
+        // rad of lean (`|f_θω| ≤ A Δt/4`), over the reach and `off + span`.
+        let slope_round = t.slope_rounding(input, w.abs() + off);
+        let moved = f2 * (off + span) + a_bound * half_dt / 2.0 * reach + slope_round;
+        let s_lo = t.slope() - moved;
+        let s_hi = t.slope() + moved;
         if s_lo <= 0.0 || s_lo.is_nan() {
             return None;
         }
@@ -916,46 +921,66 @@ mod tests {
     /// tangent, the margin `margin` returns at `θ0 + δ` (|δ| ≤ reach) lies
     /// within the tangent's bound of `m + slope δ`. Tried at every lean of
     /// `leans_to_try` (window edges and fall switches 1e-15…1e-2 rad away,
-    /// and a 0.01 rad grid) of 2 × 2 × 13 × 3 touchdowns, at 10 changes of
+    /// and a 0.01 rad grid) of 2 × 2 × 13 × 3 touchdowns, at 12 changes of
     /// lean from 1e-12 to 1e-6 rad either way, and at leans 1e-15…1e-4 rad
-    /// either side of each window's kink (where the slacks cross). Worst
-    /// error measured: 0.28 of the bound. The bound is mostly its rounding
-    /// floor (some 1e-9…1e-8 J), so it checks the derivative to about one
-    /// part in 10⁴ (a slope scaled by 1 + 1e-4 fails; by 1 + 1e-6 it does
-    /// not); and removing the guard that keeps a tangent from crossing a
-    /// kink makes it fail. It also requires the tangent to be refused next
-    /// to the kinks and offered at most other leans, since the band relies
-    /// on it.
+    /// either side of every kink (where the slacks cross) and every
+    /// `ωi = 0` (where the rules switch branches and `paper` jumps) on
+    /// ±0.6 rad. The bound is mostly its rounding floor (some 1e-9…1e-8 J),
+    /// so it checks the derivative to about one part in 10⁴ (a slope scaled
+    /// by 1 + 1e-4 fails; by 1 + 1e-6 it does not). The tangent must be
+    /// refused within 1e-7 rad of every kink and `ωi = 0` (removing either
+    /// guard makes the test fail), and offered at most other leans, since
+    /// the band relies on it.
     #[test]
     fn tangent_bounds_hold() {
         let (mut asked, mut offered, mut checked) = (0u32, 0u32, 0u32);
+        let (mut near_switches, mut refused_near) = (0u32, 0u32);
+        // The leans of `leans_to_try`: asked, and given a tangent.
+        let (mut asked_there, mut offered_there) = (0u32, 0u32);
         let mut worst = 0.0f64;
-        let mut near_kinks = 0u32;
         for (label, td) in touchdowns(12, &[(0.0, 0.0), (0.3, -0.4), (-0.2, 0.5)]) {
             let (mut thetas, _, _) = leans_to_try(&td, 60);
-            // And around each window's kink, where the two slacks cross (the
-            // margin's maximum: no tangent may be offered across it).
-            let gap = |t: f64| {
+            let there = thetas.len();
+            // And around every kink (where the slacks cross) and every
+            // `ωi = 0` (where both rules switch branches, and `paper`
+            // jumps), found on a 0.005 rad grid: no tangent may reach across.
+            let state = |t: f64| {
                 let input = td.impact_input(t);
                 let w = impact::post_impact_state(&input, None).map_or(f64::NAN, |s| s.0);
                 let s = td.body.slacks(td.rule, impact::theta_i(&input, w), w);
-                s.stop - s.other
+                (s.stop - s.other, w)
             };
-            for iv in window(&td, &WindowSettings::default()).intervals {
-                let (mut a, mut b) = (iv.theta0_min_rad, iv.theta0_max_rad);
-                let crosses = gap(a) * gap(b) < 0.0;
-                if !crosses {
-                    continue;
+            let grid: Vec<f64> = (-120..=120).map(|j| f64::from(j) * 0.005).collect();
+            let mut switches = Vec::new();
+            for pair in grid.windows(2) {
+                let (a, b) = (pair[0], pair[1]);
+                let ((ga, wa), (gb, wb)) = (state(a), state(b));
+                if ga * gb < 0.0 {
+                    let below = ga < 0.0;
+                    switches.push(narrow(a, b, |m| (state(m).0 < 0.0) == below));
                 }
-                let below = gap(a) < 0.0;
-                (a, b) = narrow(a, b, |m| (gap(m) < 0.0) == below);
+                if wa * wb < 0.0 {
+                    let below = wa < 0.0;
+                    switches.push(narrow(a, b, |m| (state(m).1 < 0.0) == below));
+                }
+            }
+            for &(a, b) in &switches {
                 for e in -15..=-4 {
                     let dist = 10f64.powi(e);
                     thetas.extend([a - dist, b + dist]);
-                    near_kinks += 2;
+                }
+                // Within 1e-7 rad of a switch the tangent's reach of 1e-6
+                // rad crosses it: it must be refused.
+                for t in [a - 1e-7, a - 1e-9, b + 1e-9, b + 1e-7] {
+                    let (s, tangent) = td.margin_tangent(t, None);
+                    if s.margin_j.is_finite() {
+                        near_switches += 1;
+                        assert!(tangent.is_none(), "{label} θ0 {t}: offered beside a switch");
+                        refused_near += 1;
+                    }
                 }
             }
-            for t in thetas {
+            for (k, t) in thetas.into_iter().enumerate() {
                 let (s, tangent) = td.margin_tangent(t, None);
                 assert_eq!(
                     s.margin_j.to_bits(),
@@ -966,8 +991,10 @@ mod tests {
                     continue;
                 }
                 asked += 1;
+                asked_there += u32::from(k < there);
                 let Some(tan) = tangent else { continue };
                 offered += 1;
+                offered_there += u32::from(k < there);
                 assert!(tan.reach == TANGENT_REACH_RAD);
                 for e in [-12, -10, -9, -8, -7, -6] {
                     for sign in [1.0, -1.0] {
@@ -987,15 +1014,15 @@ mod tests {
             }
         }
         eprintln!(
-            "tangent: {offered} of {asked} leans ({near_kinks} near kinks), {checked} checks, \
-             worst error/bound {worst:.3}"
+            "tangent: {offered} of {asked} leans, {checked} checks, worst error/bound \
+             {worst:.3}; refused at all {refused_near} leans within 1e-7 rad of a switch"
         );
-        assert!(near_kinks > 1000, "{near_kinks}");
-        // Refused next to every kink (within 1e-6 rad or so), offered elsewhere.
+        assert!(near_switches > 500, "{near_switches}");
         assert!(offered < asked, "{offered} of {asked}");
+        // Offered at most of the other leans (the band relies on it).
         assert!(
-            f64::from(offered) > 0.8 * f64::from(asked),
-            "{offered} of {asked}"
+            f64::from(offered_there) > 0.8 * f64::from(asked_there),
+            "{offered_there} of {asked_there}"
         );
     }
 
