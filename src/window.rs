@@ -82,6 +82,12 @@
 //! cut into chunks of [`BAND_CHUNK`] consecutive `ω0`, each starting afresh,
 //! so that [`band_parallel`] (chunks on all cores) returns exactly what
 //! [`band`] does.
+//!
+//! The rate bounds are made from the rates seen, not proved, and under
+//! `paper` the margin jumps where `ωi = 0`: on hard random problems (short
+//! impacts, tiny feet) a stress test found the `paper` band disagreeing
+//! with the full scan in about 0.08 % of windows, none under `capture`
+//! (docs/model.md §4.5, "A known gap under `paper`").
 
 use serde::Serialize;
 
