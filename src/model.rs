@@ -438,28 +438,15 @@ impl Touchdown {
         let frame = impact::Frame::new(&input);
         let (root, last) =
             impact::root_from_with_last(&input, &frame, guess, self.quarter_turn_cos);
-        let (Some(w), Some((t, step))) = (root, last) else {
-            return (self.sample(&input, root), None);
-        };
-        let theta_i = impact::theta_i(&input, w);
-        if theta_i.abs() >= FRAC_PI_2 || theta_i.is_nan() {
-            return (self.sample(&input, root), None);
-        }
-        // `Touchdown::sample`'s expressions (`BalanceBody::margin`), so the
-        // same bits as `margin`.
-        let slacks = self.body.slacks(self.rule, theta_i, w);
-        let m = slacks.margin();
-        let sample = MarginSample {
-            margin_j: if m.is_finite() { m } else { f64::NEG_INFINITY },
-            omega_i_rad_s: w,
-        };
-        let tangent = if m.is_finite() {
-            // `sin θi` turned from the frame (a few units in the last place):
-            // it only enters the slope.
-            let sin_i = frame.sin_theta_i(&input, w);
-            self.tangent(&input, w, theta_i, sin_i, &slacks, &t, step)
-        } else {
-            None
+        let (sample, at) = self.sample_slacks(&input, root);
+        let tangent = match (root, last, at) {
+            (Some(w), Some((t, step)), Some((theta_i, slacks))) => {
+                // `sin θi` turned from the frame (a few units in the last
+                // place): it only enters the slope.
+                let sin_i = frame.sin_theta_i(&input, w);
+                self.tangent(&input, w, theta_i, sin_i, &slacks, &t, step)
+            }
+            _ => None,
         };
         (sample, tangent)
     }
@@ -565,22 +552,36 @@ impl Touchdown {
 
     /// The margin sample of the impact root `omega_i` (`None`: no root).
     fn sample(&self, input: &ImpactInput, omega_i: Option<f64>) -> MarginSample {
+        self.sample_slacks(input, omega_i).0
+    }
+
+    /// [`Touchdown::sample`], with `θi` and the slacks there when the
+    /// margin is finite (for [`Touchdown::margin_tangent`]).
+    #[inline]
+    fn sample_slacks(
+        &self,
+        input: &ImpactInput,
+        omega_i: Option<f64>,
+    ) -> (MarginSample, Option<(f64, Slacks)>) {
         let Some(omega_i) = omega_i else {
-            return FALL;
+            return (FALL, None);
         };
         let theta_i = impact::theta_i(input, omega_i);
         if theta_i.abs() < FRAC_PI_2 {
-            let m = self.body.margin(self.rule, theta_i, omega_i);
-            MarginSample {
+            let slacks = self.body.slacks(self.rule, theta_i, omega_i);
+            let m = slacks.margin();
+            let sample = MarginSample {
                 margin_j: if m.is_finite() { m } else { f64::NEG_INFINITY },
                 omega_i_rad_s: omega_i,
-            }
+            };
+            (sample, m.is_finite().then_some((theta_i, slacks)))
         } else {
             // The root is still the best warm start for a neighbouring θ0.
-            MarginSample {
+            let sample = MarginSample {
                 omega_i_rad_s: omega_i,
                 ..FALL
-            }
+            };
+            (sample, None)
         }
     }
 
