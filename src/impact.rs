@@ -944,6 +944,57 @@ pub fn theta_i(input: &ImpactInput, omega_i_rad_s: f64) -> f64 {
     input.theta0_rad + (input.omega0_rad_s + omega_i_rad_s) * input.impact_duration_s / 2.0
 }
 
+/// The leans `θ0` in `[lo, hi]` at which `ωi = 0` solves eq. 3 (`input`'s
+/// own `θ0` is ignored), in increasing order, NaN for none: where the
+/// `paper` rule's margin jumps (docs/model.md §3.6, §4.2).
+///
+/// At `ωi = 0` the feet-stop conditions give `vxi = vyi = 0`, so eqs. 1–2
+/// give `Jx = −m vx0`, `Jy = m (g Δt − vy0)`, and `θavg = φ = θ0 + ω0 Δt/4`;
+/// eq. 3 becomes `−Icm ω0 = m r (−vx0 cos φ + (g Δt − vy0) sin φ)`, that is
+/// `R sin(φ + α) = C` with `P = −vx0`, `Q = g Δt − vy0`, `R = hypot(P, Q)`,
+/// `α = atan2(P, Q)`, `C = −Icm ω0 / (m r)`: `φ = asin(C/R) − α` or
+/// `π − asin(C/R) − α`, each modulo 2π. A range shorter than 2π holds at
+/// most one of each family.
+pub fn zero_spin_leans(input: &ImpactInput, lo: f64, hi: f64) -> [f64; 2] {
+    let ImpactInput {
+        mass_kg: m,
+        icm_kg_m2: icm,
+        r_m: r,
+        gravity_m_s2: g,
+        impact_duration_s: dt,
+        vx0_m_s: vx0,
+        vy0_m_s: vy0,
+        omega0_rad_s: w0,
+        ..
+    } = *input;
+    let (p, q) = (-vx0, g * dt - vy0);
+    let ratio = -icm * w0 / (m * r) / p.hypot(q);
+    let mut out = [f64::NAN; 2];
+    // False for NaN as well.
+    let solvable = ratio.abs() <= 1.0 && hi - lo < std::f64::consts::TAU;
+    if !solvable {
+        return out;
+    }
+    let (alpha, base) = (p.atan2(q), ratio.asin());
+    let shift = w0 * dt / 4.0;
+    let tau = std::f64::consts::TAU;
+    for (k, phi) in [base - alpha, std::f64::consts::PI - base - alpha]
+        .into_iter()
+        .enumerate()
+    {
+        // θ0 = φ − ω0 Δt/4, brought into [lo, lo + 2π).
+        let theta = phi - shift;
+        let theta = theta - tau * ((theta - lo) / tau).floor();
+        if theta <= hi {
+            out[k] = theta;
+        }
+    }
+    if out[1] < out[0] || out[0].is_nan() {
+        out.swap(0, 1);
+    }
+    out
+}
+
 /// Safeguarded Newton inside a bracket grown from `guess`: the fallback when
 /// plain Newton wanders.
 fn bracketed(input: &ImpactInput, frame: &Frame, guess: f64) -> Option<f64> {

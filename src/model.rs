@@ -381,6 +381,17 @@ impl Touchdown {
         &self.body
     }
 
+    /// Under `paper`, the leans `θ0` in `[lo, hi]` where the impact stops
+    /// the rotation (`ωi = 0`, [`impact::zero_spin_leans`]), across which
+    /// the margin jumps (docs/model.md §3.6), increasing, NaN for none;
+    /// under `capture`, whose margin is continuous, none.
+    pub fn jump_leans(&self, lo: f64, hi: f64) -> [f64; 2] {
+        if self.rule != BalanceRule::Paper || !self.finite {
+            return [f64::NAN; 2];
+        }
+        impact::zero_spin_leans(&self.impact, lo, hi)
+    }
+
     fn impact_input(&self, theta0_rad: f64) -> ImpactInput {
         ImpactInput {
             theta0_rad,

@@ -34,12 +34,11 @@
 //!
 //! - **Grid signs and the local-maximum pattern** are kept from the last
 //!   evaluation of each grid point, at `ω0'`, together with a bound
-//!   `L_j ≥ |∂M/∂ω0|` at each point: under `capture`, twice the largest
-//!   rate that point or either neighbour has shown in this chunk, and at
-//!   least a quarter ([`LOCAL_RATE_SPAN`]) of `L`, twice the largest any grid
-//!   point has shown (docs/model.md §4.5: next to an edge the margin moves
-//!   far more slowly in `ω0` than deep inside or outside the window); under
-//!   `paper`, whose margin jumps where `ωi = 0`, `L` itself. A stored `M_j`
+//!   `L_j ≥ |∂M/∂ω0|` at each point: twice the largest rate that point or
+//!   either neighbour has shown in this chunk, and at least a quarter
+//!   ([`LOCAL_RATE_SPAN`]) of `L`, twice the largest any grid point has
+//!   shown (docs/model.md §4.5: next to an edge the margin moves far more
+//!   slowly in `ω0` than deep inside or outside the window). A stored `M_j`
 //!   keeps its sign while `|M_j| > L_j |ω0 − ω0'|`, and a comparison
 //!   `M_j ≥ M_k` holds while `|M_j − M_k| > max(L_j, L_k) (|ω0 − ω0'_j| +
 //!   |ω0 − ω0'_k|)`; each is stored as its reach (`|M_j| / L_j`,
@@ -83,11 +82,22 @@
 //! so that [`band_parallel`] (chunks on all cores) returns exactly what
 //! [`band`] does.
 //!
-//! The rate bounds are made from the rates seen, not proved, and under
-//! `paper` the margin jumps where `ωi = 0`: on hard random problems (short
-//! impacts, tiny feet) a stress test found the `paper` band disagreeing
-//! with the full scan in about 0.08 % of windows, none under `capture`
-//! (docs/model.md §4.5, "A known gap under `paper`").
+//! # The `paper` rule's jumps
+//!
+//! Under `paper` the margin jumps where `ωi = 0` (docs/model.md §3.6), which
+//! breaks the reading of samples above: between two grid points the margin
+//! can rise into a window, fall, and jump back up, the samples rising
+//! steadily. So the full scan also samples either side of each such lean
+//! inside a grid cell ([`Layout`], [`JUMP_SIDE_RAD`]; the leans in closed
+//! form, [`Touchdown::jump_leans`]) and compares no samples across a jump.
+//! The band evaluates those two samples at every `ω0`, moved to the jump,
+//! and hands the `ω0` to the full scan when a jump changes grid cell
+//! (docs/model.md §4.2, §4.5, "Jumps").
+//!
+//! The rate bounds are made from the rates seen, not proved. A stress test
+//! (docs/model.md §4.5, "Stress tests") found no window where the band and
+//! the full scan disagree on 300 hard random problems (780 000 windows),
+//! and both agreeing with a dense scan on 36 000 windows.
 
 use serde::Serialize;
 
@@ -227,10 +237,113 @@ const MAX_EDGE_STEPS: usize = 8;
 
 /// The landing window of one touchdown configuration, by the full scan.
 pub fn window(touchdown: &Touchdown, settings: &WindowSettings) -> Window {
-    let thetas = grid(settings);
-    let mut guesses = vec![f64::NAN; thetas.len()];
-    let (scan, evaluations) = full_scan(touchdown, &thetas, &mut guesses, settings);
+    let grid = grid(settings);
+    let layout = Layout::new(&grid, &jump_cells(&grid, touchdown));
+    let mut guesses = vec![f64::NAN; layout.thetas.len()];
+    let (scan, evaluations) = full_scan(touchdown, &layout, &mut guesses, settings);
     assemble(touchdown, scan.intervals, evaluations)
+}
+
+/// How far either side of a lean where the margin jumps
+/// ([`Touchdown::jump_leans`]) the full scan samples it: its one-sided
+/// limits, to within the margin's change over 1e-8 rad.
+const JUMP_SIDE_RAD: f64 = 1e-8;
+
+/// The samples of the full scan at one touchdown (docs/model.md §4.2): the
+/// grid and, beside each lean inside a grid cell where the margin jumps
+/// (under `paper`, where `ωi = 0`), one sample either side of it, between
+/// which the margin is not compared.
+#[derive(Debug, Clone)]
+struct Layout {
+    thetas: Vec<f64>,
+    /// Each sample's grid index; `None` for a jump's sample.
+    grid_of: Vec<Option<usize>>,
+    /// `breaks[k]`: a jump lies between samples `k` and `k + 1`.
+    breaks: Vec<bool>,
+}
+
+impl Layout {
+    /// The samples of `grid` with the jumps `cells` ([`jump_cells`]).
+    fn new(grid: &[f64], cells: &[(usize, f64)]) -> Layout {
+        let n = grid.len() + 2 * cells.len();
+        let mut layout = Layout {
+            thetas: Vec::with_capacity(n),
+            grid_of: Vec::with_capacity(n),
+            breaks: Vec::with_capacity(n),
+        };
+        for (j, &t) in grid.iter().enumerate() {
+            layout.thetas.push(t);
+            layout.grid_of.push(Some(j));
+            layout.breaks.push(false);
+            for &(_, lean) in cells.iter().filter(|c| c.0 == j) {
+                layout.thetas.push(lean - JUMP_SIDE_RAD);
+                layout.grid_of.push(None);
+                layout.breaks.push(true);
+                layout.thetas.push(lean + JUMP_SIDE_RAD);
+                layout.grid_of.push(None);
+                layout.breaks.push(false);
+            }
+        }
+        layout
+    }
+
+    /// Move the jumps' samples to the leans of `cells`, the jumps of this
+    /// layout in the same cells.
+    fn move_jumps(&mut self, cells: &[(usize, f64)]) {
+        let mut jump = cells.iter();
+        let mut k = 0;
+        while k < self.thetas.len() {
+            if self.grid_of[k].is_none() {
+                if let Some(&(_, lean)) = jump.next() {
+                    self.thetas[k] = lean - JUMP_SIDE_RAD;
+                    self.thetas[k + 1] = lean + JUMP_SIDE_RAD;
+                }
+                k += 2;
+            } else {
+                k += 1;
+            }
+        }
+    }
+
+    /// The grid cell of each jump, in order: the last grid point before the
+    /// break.
+    fn cells(&self) -> impl Iterator<Item = usize> + '_ {
+        self.grid_of
+            .iter()
+            .zip(&self.breaks)
+            .scan(0, |last, (g, &b)| {
+                if let Some(g) = *g {
+                    *last = g;
+                }
+                Some(b.then_some(*last))
+            })
+            .flatten()
+    }
+}
+
+/// The leans where `touchdown`'s margin jumps ([`Touchdown::jump_leans`])
+/// with the grid cell `[t_c, t_{c+1}]` holding each and its two samples, in
+/// increasing order. A jump within [`JUMP_SIDE_RAD`] of a grid point is
+/// left out: it falls on that sample.
+fn jump_cells(grid: &[f64], touchdown: &Touchdown) -> Vec<(usize, f64)> {
+    let (lo, hi) = (grid[0], grid[grid.len() - 1]);
+    touchdown
+        .jump_leans(lo, hi)
+        .into_iter()
+        .filter(|x| x.is_finite())
+        .filter_map(|x| {
+            let (a, b) = (x - JUMP_SIDE_RAD, x + JUMP_SIDE_RAD);
+            // The first grid point at or above `a`.
+            let c = grid.partition_point(|&t| t < a);
+            (c >= 1 && c < grid.len() && b < grid[c]).then_some((c - 1, x))
+        })
+        .collect()
+}
+
+/// Whether the margin is compared across samples `k` and `k + 1` (no jump
+/// between them; `breaks` empty: none anywhere).
+fn broken(breaks: &[bool], k: usize) -> bool {
+    breaks.get(k).copied().unwrap_or(false)
 }
 
 /// A window from its intervals.
@@ -253,10 +366,11 @@ fn assemble(touchdown: &Touchdown, intervals: Vec<Interval>, evaluations: u32) -
 /// the grid's roots.
 fn full_scan(
     touchdown: &Touchdown,
-    thetas: &[f64],
+    layout: &Layout,
     guesses: &mut [f64],
     settings: &WindowSettings,
 ) -> (Scan, u32) {
+    let thetas = &layout.thetas;
     let mut previous = f64::NAN;
     let margins: Vec<f64> = thetas
         .iter()
@@ -284,7 +398,13 @@ fn full_scan(
         last.set((theta0, s.omega_i_rad_s));
         s.margin_j
     };
-    let scan = analyse(&margin, thetas, margins, settings.edge_tol_rad);
+    let scan = analyse(
+        &margin,
+        thetas,
+        &layout.breaks,
+        margins,
+        settings.edge_tol_rad,
+    );
     (scan, evaluations.get())
 }
 
@@ -302,7 +422,7 @@ pub fn intervals(margin: impl Fn(f64) -> f64, settings: &WindowSettings) -> (Vec
     };
     let thetas = grid(settings);
     let margins: Vec<f64> = thetas.iter().map(|&t| margin(t)).collect();
-    let scan = analyse(&margin, &thetas, margins, settings.edge_tol_rad);
+    let scan = analyse(&margin, &thetas, &[], margins, settings.edge_tol_rad);
     (scan.intervals, evaluations.get())
 }
 
@@ -341,8 +461,15 @@ struct ScanEdge {
     hi: f64,
 }
 
-/// The full scan's decisions from the grid values `margins` at `thetas`.
-fn analyse(margin: &impl Fn(f64) -> f64, thetas: &[f64], margins: Vec<f64>, tol: f64) -> Scan {
+/// The full scan's decisions from the values `margins` at `thetas`, the
+/// margin not compared across a sample `k` with `breaks[k]`.
+fn analyse(
+    margin: &impl Fn(f64) -> f64,
+    thetas: &[f64],
+    breaks: &[bool],
+    margins: Vec<f64>,
+    tol: f64,
+) -> Scan {
     let n = thetas.len();
     // Where the impact has no root the margin is −∞ (not met on validated
     // problems): `roots::edge` then bisects on the verdict.
@@ -360,17 +487,21 @@ fn analyse(margin: &impl Fn(f64) -> f64, thetas: &[f64], margins: Vec<f64>, tol:
                 hi: thetas[j + 1],
             });
         }
-        if j >= 1 && is_candidate(&margins, j) {
+        if j >= 1 && is_candidate(&margins, breaks, j) {
             // A hidden interval: a sampled local maximum at or below zero.
             // Each half [t_{j−1}, t_j], [t_j, t_{j+1}] is maximised on its
             // own: the margin is at most M_j ≤ 0 at all three points, so an
             // interval inside it lies in one half, and a maximiser run over
             // both would settle on one of two maxima.
-            let mut found = [m0; 2];
+            // A half across a jump is not searched (−∞).
+            let mut found = [f64::NEG_INFINITY; 2];
             for (half, (lo, hi)) in [(thetas[j - 1], thetas[j]), (thetas[j], thetas[j + 1])]
                 .into_iter()
                 .enumerate()
             {
+                if broken(breaks, j + half - 1) {
+                    continue;
+                }
                 let (kept, argmax) = search_half(margin, lo, hi, m0);
                 found[half] = kept;
                 if let Some(tm) = argmax {
@@ -425,15 +556,16 @@ fn search_half(margin: &impl Fn(f64) -> f64, lo: f64, hi: f64, m0: f64) -> (f64,
     (kept, (fm > 0.0).then_some(tm))
 }
 
-/// Grid point `j` (not an end) is a sampled local maximum at or below zero,
-/// where the full scan looks for an interval hidden between grid points.
-fn is_candidate(margins: &[f64], j: usize) -> bool {
+/// Sample `j` (not an end) is a sampled local maximum at or below zero,
+/// where the full scan looks for an interval hidden between samples: not
+/// below either neighbour, unless a jump lies between them (`breaks`).
+fn is_candidate(margins: &[f64], breaks: &[bool], j: usize) -> bool {
     let m = margins[j];
     j >= 1
         && j + 1 < margins.len()
         && m <= 0.0
-        && m >= margins[j - 1]
-        && m >= margins[j + 1]
+        && (broken(breaks, j - 1) || m >= margins[j - 1])
+        && (broken(breaks, j) || m >= margins[j + 1])
         && m.is_finite()
 }
 
@@ -670,6 +802,10 @@ fn extrapolate(points: &[(f64, f64)], x: f64) -> f64 {
 /// The bookkeeping of one continuation (module docs).
 struct Tracker {
     settings: WindowSettings,
+    /// The grid, and the samples of the last full scan (the grid and any
+    /// jumps' samples, [`Layout`]), whose `θ0` every array below follows.
+    grid: Vec<f64>,
+    layout: Layout,
     thetas: Vec<f64>,
     /// Grid margins, the `ω0` each was evaluated at, and its impact root.
     values: Vec<f64>,
@@ -680,9 +816,11 @@ struct Tracker {
     /// start is the root moved by its drift.
     drifts: Vec<f64>,
     guessed_at: Vec<f64>,
-    /// Sampled local maxima: grid index, maximum found on each side, and the
-    /// `ω0` each was found at; and which grid points they are.
-    candidates: Vec<(usize, [f64; 2], [f64; 2])>,
+    /// Sampled local maxima: sample index, maximum found on each side, the
+    /// `ω0` each was found at, and for a side with a jump's sample at one
+    /// end, that end's `θ0` then (NaN otherwise; [`Tracker::hidden`]); and
+    /// which samples they are.
+    candidates: Vec<Hidden>,
     is_candidate: Vec<bool>,
     /// The reach of each grid point's sign certificate, `|M_j| / L`, and of
     /// the comparison of points `j` and `j + 1`, `|M_j − M_{j+1}| / L`
@@ -707,12 +845,9 @@ struct Tracker {
     /// and the bound its certificates use ([`Tracker::set_local`]).
     rates: Vec<f64>,
     local: Vec<f64>,
-    /// Whether the per-point bounds are used: only for `capture`, whose
-    /// margin is continuous. The `paper` margin jumps where `ωi = 0`
-    /// (docs/model.md §4.5), where no rate bound holds; there a stale value
-    /// next to a jump outlived its change under per-point bounds, so that
-    /// rule keeps the chunk's bound alone.
-    per_point: bool,
+    /// Whether the rule's margin jumps (`paper`, where `ωi = 0`): the full
+    /// scan then samples either side of each jump ([`Layout`]).
+    rule_jumps: bool,
     /// Full scans done; continuation starts after two (the second measures
     /// `rate`).
     scans: u32,
@@ -721,6 +856,10 @@ struct Tracker {
     /// The next grid point refreshed in turn.
     cursor: usize,
 }
+
+/// A sampled local maximum the band keeps ([`Tracker`]'s `candidates`):
+/// sample index, and per side the maximum, its `ω0` and its moving end.
+type Hidden = (usize, [f64; 2], [f64; 2], [f64; 2]);
 
 /// A decision of the last full scan no longer holds at this `ω0`.
 struct Changed;
@@ -740,6 +879,8 @@ impl Tracker {
         let n = thetas.len();
         Tracker {
             settings: *settings,
+            layout: Layout::new(&thetas, &[]),
+            grid: thetas.clone(),
             values: vec![f64::NAN; n],
             at: vec![f64::NAN; n],
             guesses: vec![f64::NAN; n],
@@ -757,7 +898,7 @@ impl Tracker {
             rate: 0.0,
             rates: vec![0.0; n],
             local: vec![0.0; n],
-            per_point: rule == BalanceRule::Capture,
+            rule_jumps: rule == BalanceRule::Paper,
             scans: 0,
             regular: false,
             cursor: 0,
@@ -777,8 +918,15 @@ impl Tracker {
     /// The full scan at this `ω0`, restarting the bookkeeping from it.
     fn rescan(&mut self, td: &Touchdown, evaluations: &mut u32) -> Vec<Interval> {
         let w0 = td.omega0_rad_s;
+        let cells = jump_cells(&self.grid, td);
+        if self.layout.cells().ne(cells.iter().map(|c| c.0)) {
+            self.relayout(Layout::new(&self.grid, &cells));
+        } else {
+            self.layout.move_jumps(&cells);
+            self.thetas.clone_from(&self.layout.thetas);
+        }
         let mut roots: Vec<f64> = (0..self.thetas.len()).map(|j| self.guess(j, w0)).collect();
-        let (scan, spent) = full_scan(td, &self.thetas, &mut roots, &self.settings);
+        let (scan, spent) = full_scan(td, &self.layout, &mut roots, &self.settings);
         *evaluations += spent;
         for (j, &root) in roots.iter().enumerate() {
             self.store_root(j, root, w0);
@@ -789,7 +937,10 @@ impl Tracker {
         self.candidates = scan
             .candidates
             .iter()
-            .map(|&(j, fm)| (j, fm, [w0; 2]))
+            .map(|&(j, fm)| {
+                let [(f0, e0), (f1, e1)] = [0, 1].map(|half| self.hidden(j, half, fm[half]));
+                (j, [f0, f1], [w0; 2], [e0, e1])
+            })
             .collect();
         self.is_candidate.fill(false);
         for &(j, _) in &scan.candidates {
@@ -833,16 +984,59 @@ impl Tracker {
         scan.intervals
     }
 
-    /// Store a fresh grid value, raising the rate bound by what it shows.
+    /// Take the samples `layout`, keeping what is known of each grid
+    /// point; a jump's samples start unknown.
+    fn relayout(&mut self, layout: Layout) {
+        let old: Vec<Option<usize>> = {
+            let mut of_grid = vec![None; self.grid.len()];
+            for (k, g) in self.layout.grid_of.iter().enumerate() {
+                if let Some(g) = *g {
+                    of_grid[g] = Some(k);
+                }
+            }
+            layout
+                .grid_of
+                .iter()
+                .map(|g| g.and_then(|g| of_grid[g]))
+                .collect()
+        };
+        let remap = |v: &[f64], none: f64| -> Vec<f64> {
+            old.iter().map(|k| k.map_or(none, |k| v[k])).collect()
+        };
+        let n = layout.thetas.len();
+        self.values = remap(&self.values, f64::NAN);
+        self.at = remap(&self.at, f64::NAN);
+        self.guesses = remap(&self.guesses, f64::NAN);
+        self.drifts = remap(&self.drifts, f64::NAN);
+        self.guessed_at = remap(&self.guessed_at, f64::NAN);
+        self.rates = remap(&self.rates, 0.0);
+        self.local = vec![0.0; n];
+        self.is_candidate = vec![false; n];
+        self.reach_sign = padded(vec![stored_reach(f64::NAN); n]);
+        self.reach_pair = padded(vec![stored_reach(f64::NAN); n]);
+        self.dist = vec![0.0; n + 1 + SCAN_LANES];
+        self.candidates.clear();
+        self.cursor %= n;
+        self.thetas.clone_from(&layout.thetas);
+        self.layout = layout;
+    }
+
+    /// Sample `j` is a jump's, whose `θ0` moves with `ω0`.
+    fn moving(&self, j: usize) -> bool {
+        self.layout.grid_of[j].is_none()
+    }
+
+    /// Store a fresh grid value, raising the rate bound by what it shows
+    /// (not a jump's sample, which moves).
     fn observe(&mut self, j: usize, m: f64, w0: f64) {
         let (old, dw) = (self.values[j], (w0 - self.at[j]).abs());
         let mut raised = false;
-        if old.is_finite() && m.is_finite() && dw > 0.0 {
+        if old.is_finite() && m.is_finite() && dw > 0.0 && !self.moving(j) {
             let shown = RATE_SAFETY * (m - old).abs() / dw;
             self.rate = self.rate.max(shown);
             if shown > self.rates[j] {
                 self.rates[j] = shown;
-                raised = self.per_point;
+                raised = true;
             }
         }
         self.values[j] = m;
@@ -943,12 +1137,7 @@ impl Tracker {
         let v = self.values[j];
         // −∞ (a fall) is re-checked by the turn-by-turn refresh.
         if v.is_finite() {
-            let rate = if self.per_point {
-                self.local[j]
-            } else {
-                self.rate
-            };
-            stored_reach(v.abs() / rate)
+            stored_reach(v.abs() / self.local[j])
         } else {
             f64::INFINITY
         }
@@ -959,7 +1148,7 @@ impl Tracker {
     /// below zero is compared with both neighbours.
     fn pair_reach(&self, k: usize) -> f64 {
         let n = self.thetas.len();
-        if k + 1 >= n {
+        if k + 1 >= n || broken(&self.layout.breaks, k) {
             return f64::INFINITY;
         }
         let (a, b) = (self.values[k], self.values[k + 1]);
@@ -968,12 +1157,7 @@ impl Tracker {
             return f64::INFINITY;
         }
         // Each value moves at most by its own bound, so the larger serves.
-        let rate = if self.per_point {
-            self.local[k].max(self.local[k + 1])
-        } else {
-            self.rate
-        };
-        stored_reach((a - b).abs() / rate)
+        stored_reach((a - b).abs() / self.local[k].max(self.local[k + 1]))
     }
 
     /// Check every grid certificate at this `ω0`, refreshing each point
@@ -1050,6 +1234,35 @@ impl Tracker {
         None
     }
 
+    /// What is kept of the maximum `found` on side `half` of candidate `j`
+    /// ([`search_half`]'s), and the `θ0` of the side's moving end: on a
+    /// side with a jump's sample at one end, the highest value seen there
+    /// (the maximum, or the candidate's own sample when that is no lower)
+    /// and that end's `θ0`; elsewhere `found` and NaN.
+    fn hidden(&self, j: usize, half: usize, found: f64) -> (f64, f64) {
+        let (a, b) = (j + half - 1, j + half);
+        if broken(&self.layout.breaks, a) || !(self.moving(a) || self.moving(b)) {
+            return (found, f64::NAN);
+        }
+        let e = if self.moving(a) { a } else { b };
+        (found.max(self.values[j]), self.thetas[e])
+    }
+
+    /// A bound on `|∂M/∂θ0|` beside sample `e`, from the rates shown there:
+    /// [`RATE_SAFETY`] times the largest difference quotient of the
+    /// samples within two of `e` (not across a jump).
+    fn theta_slope_bound(&self, e: usize) -> f64 {
+        let n = self.thetas.len();
+        let steepest = (e.saturating_sub(2)..(e + 2).min(n - 1))
+            .filter(|&k| !broken(&self.layout.breaks, k))
+            .map(|k| {
+                (self.values[k + 1] - self.values[k]).abs() / (self.thetas[k + 1] - self.thetas[k])
+            })
+            .filter(|q| q.is_finite())
+            .fold(0.0, f64::max);
+        RATE_SAFETY * steepest
+    }
+
     /// The hidden maxima of candidate `k` at or below zero: each stays so
     /// while its drift bound says so; otherwise that half is maximised again
     /// (as the full scan would), and a maximum now above zero is a changed
@@ -1061,11 +1274,30 @@ impl Tracker {
         evaluations: &mut u32,
     ) -> Result<(), Changed> {
         let w0 = td.omega0_rad_s;
-        let (j, _, _) = self.candidates[k];
+        let (j, _, _, _) = self.candidates[k];
         for half in 0..2 {
-            let (_, found, at) = self.candidates[k];
+            let (_, found, at, end) = self.candidates[k];
             let m = found[half];
-            if m > 0.0 || m + self.rate * (w0 - at[half]).abs() < 0.0 {
+            // A half across a jump is not searched.
+            let (a, b) = (j + half - 1, j + half);
+            if broken(&self.layout.breaks, a) {
+                continue;
+            }
+            // A half with a jump's sample at an end moved with it: its
+            // maximum is bounded with the local rate bounds of its ends, and
+            // the part it gained since from that sample's value now.
+            let (kept, gained) = if self.moving(a) || self.moving(b) {
+                let e = if self.moving(a) { a } else { b };
+                let grown = (self.thetas[e] - end[half]).abs();
+                let rate = self.local[a].max(self.local[b]);
+                (
+                    m + rate * (w0 - at[half]).abs() < 0.0,
+                    self.values[e] + self.theta_slope_bound(e) * grown < 0.0,
+                )
+            } else {
+                (m + self.rate * (w0 - at[half]).abs() < 0.0, true)
+            };
+            if m > 0.0 || (kept && gained) {
                 continue;
             }
             self.refresh(td, j, evaluations)?;
@@ -1089,8 +1321,10 @@ impl Tracker {
                     } else {
                         f64::NEG_INFINITY
                     };
+                    let (kept, end) = self.hidden(j, half, kept);
                     self.candidates[k].1[half] = kept;
                     self.candidates[k].2[half] = w0;
+                    self.candidates[k].3[half] = end;
                 }
                 _ => return Err(Changed),
             }
@@ -1115,7 +1349,7 @@ impl Tracker {
             if in0 != in1 {
                 cells.push((t[j], t[j + 1], in1));
             }
-            if !is_candidate(&self.values, j) {
+            if !is_candidate(&self.values, &self.layout.breaks, j) {
                 continue;
             }
             let candidate = match old.iter().find(|o| o.0 == j) {
@@ -1128,10 +1362,18 @@ impl Tracker {
                         td.margin(x, guess.is_finite().then_some(guess)).margin_j
                     };
                     let m0 = self.values[j];
-                    let found = [(t[j - 1], t[j]), (t[j], t[j + 1])]
-                        .map(|(lo, hi)| search_half(&margin, lo, hi, m0).0);
+                    let breaks = &self.layout.breaks;
+                    let found = [0, 1].map(|half| {
+                        let (a, b) = (j + half - 1, j + half);
+                        if broken(breaks, a) {
+                            f64::NEG_INFINITY
+                        } else {
+                            search_half(&margin, t[a], t[b], m0).0
+                        }
+                    });
                     *evaluations += spent.get();
-                    (j, found, [w0; 2])
+                    let [(f0, e0), (f1, e1)] = [0, 1].map(|half| self.hidden(j, half, found[half]));
+                    (j, [f0, f1], [w0; 2], [e0, e1])
                 }
             };
             for found in candidate.1 {
@@ -1143,7 +1385,7 @@ impl Tracker {
             self.candidates.push(candidate);
         }
         self.is_candidate.fill(false);
-        for &(j, _, _) in &self.candidates {
+        for &(j, _, _, _) in &self.candidates {
             self.is_candidate[j] = true;
         }
         let predicted: Vec<f64> = self.edges.iter().map(|e| e.predict(w0).0).collect();
@@ -1179,12 +1421,30 @@ impl Tracker {
         }
         let w0 = td.omega0_rad_s;
         let n = self.thetas.len();
-        // Grid signs and comparisons, one point refreshed in turn whatever
-        // its margin.
         let mut rate = self.rate;
-        let c = self.cursor;
         self.fresh.clear();
         self.flipped = false;
+        // The jumps (under `paper`): in the same cells as at the last full
+        // scan, their samples moved to this `ω0`'s leans and evaluated.
+        let jumps = self.layout.thetas.len() > self.grid.len();
+        if self.rule_jumps {
+            let cells = jump_cells(&self.grid, td);
+            if self.layout.cells().ne(cells.iter().map(|c| c.0)) {
+                return Err(Changed);
+            }
+            if jumps {
+                self.layout.move_jumps(&cells);
+                for j in 0..n {
+                    if self.moving(j) {
+                        self.thetas[j] = self.layout.thetas[j];
+                        self.refresh(td, j, evaluations)?;
+                    }
+                }
+            }
+        }
+        // Grid signs and comparisons, one point refreshed in turn whatever
+        // its margin.
+        let c = self.cursor;
         self.refresh(td, c, evaluations)?;
         self.cursor = (c + 1) % n;
         loop {
@@ -1194,10 +1454,12 @@ impl Tracker {
             // below zero (which can change only next to a point refreshed
             // at this `ω0`), changed: decide again.
             let moved = self.fresh.iter().any(|&f| {
-                (f.saturating_sub(1)..(f + 2).min(n))
-                    .any(|j| is_candidate(&self.values, j) != self.is_candidate[j])
+                (f.saturating_sub(1)..(f + 2).min(n)).any(|j| {
+                    is_candidate(&self.values, &self.layout.breaks, j) != self.is_candidate[j]
+                })
             });
-            if self.flipped || moved {
+            // The cells beside a jump moved with it.
+            if self.flipped || moved || jumps {
                 self.redecide(td, evaluations)?;
             }
             for k in 0..self.candidates.len() {
