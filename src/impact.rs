@@ -1074,6 +1074,66 @@ mod tests {
         }
     }
 
+    /// The closed form of the leans where `ωi = 0` (docs/model.md §3.6):
+    /// at each lean returned, `ωi = 0` zeroes the eq. 3 residual (to 1e-12
+    /// of `Icm |ω0|`, the size of its terms, a few hundred ulps) and the
+    /// solver's physical root is 0 to 1e-9 rad/s (its convergence is
+    /// 1e-14, the root's slope in θ0 about 5 rad/s per rad and the lean
+    /// rounded to 1e-16 rad); the sign of `ωi` changes across each lean; and
+    /// on the paper-double input exactly one lies in [−1.5, 1.5] (at about
+    /// −0.08 rad, docs/model.md §3.6). Over the varied inputs, a lean is
+    /// found wherever the roots at the ends of 0.01 rad steps change sign.
+    #[test]
+    fn zero_spin_leans_zero_the_residual_at_rest() {
+        let leans = zero_spin_leans(&paper_double(0.0), -1.5, 1.5);
+        assert!(leans[0].is_finite() && leans[1].is_nan(), "{leans:?}");
+        assert!((-0.2..0.0).contains(&leans[0]), "{leans:?}");
+        let mut checked = 0;
+        for base in std::iter::once(paper_double(0.0)).chain(varied_inputs(200)) {
+            let leans = zero_spin_leans(&base, -1.5, 1.5);
+            let scale = base.icm_kg_m2 * base.omega0_rad_s.abs();
+            for &lean in leans.iter().filter(|x| x.is_finite()) {
+                let at = |theta0_rad| ImpactInput { theta0_rad, ..base };
+                assert!(
+                    residual(&at(lean), 0.0).abs() <= 1e-12 * scale,
+                    "{base:?} {lean}"
+                );
+                let Some(root) = solve(&at(lean)) else {
+                    continue;
+                };
+                if root.omega_i_rad_s.abs() > 1e-3 {
+                    // Another root is the physical one here: not a jump.
+                    continue;
+                }
+                assert!(root.omega_i_rad_s.abs() < 1e-9, "{base:?} {lean} {root:?}");
+                let side = |t: f64| solve(&at(t)).map(|r| r.omega_i_rad_s.signum());
+                assert_ne!(side(lean - 1e-6), side(lean + 1e-6), "{base:?} {lean}");
+                checked += 1;
+            }
+            let roots: Vec<Option<f64>> = (0..=300)
+                .map(|k| {
+                    solve(&ImpactInput {
+                        theta0_rad: -1.5 + 0.01 * f64::from(k),
+                        ..base
+                    })
+                })
+                .map(|r| r.map(|r| r.omega_i_rad_s))
+                .collect();
+            for (k, w) in roots.windows(2).enumerate() {
+                if let [Some(a), Some(b)] = *w {
+                    if a.signum() != b.signum() && (a - b).abs() < 1.0 {
+                        let (lo, hi) = (-1.5 + 0.01 * k as f64, -1.5 + 0.01 * (k + 1) as f64);
+                        assert!(
+                            leans.iter().any(|&x| (lo - 1e-9..=hi + 1e-9).contains(&x)),
+                            "{base:?}: ωi changes sign in [{lo}, {hi}] but leans are {leans:?}"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(checked > 50, "{checked} leans checked");
+    }
+
     /// Inputs over and beyond the paper dismounts' ranges (Tables 1–2):
     /// leans ±0.7 rad, `ω0` 4…22 rad/s either way, take-off velocities
     /// ±3 and −9…+1 m/s, mass 40…90 kg, `Icm` 3…16 kg m², `r` 0.6…1.0 m,
