@@ -31,7 +31,7 @@
 //! positive iff the landing is balanceable, zero on the boundary, and
 //! continuous in `(θi, ωi)` for the `capture` rule (for the `paper` rule it
 //! jumps at `ωi = 0`, where the paper switches from heel to toe, but never
-//! changes sign there). See [`margin`].
+//! changes sign there). See [`BalanceBody::margin`].
 
 use serde::{Deserialize, Serialize};
 

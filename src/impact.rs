@@ -954,7 +954,9 @@ pub fn theta_i(input: &ImpactInput, omega_i_rad_s: f64) -> f64 {
 /// `R sin(φ + α) = C` with `P = −vx0`, `Q = g Δt − vy0`, `R = hypot(P, Q)`,
 /// `α = atan2(P, Q)`, `C = −Icm ω0 / (m r)`: `φ = asin(C/R) − α` or
 /// `π − asin(C/R) − α`, each modulo 2π. A range shorter than 2π holds at
-/// most one of each family.
+/// most one of each family. (`R sin(φ + α) − C` is, times `m r`, the
+/// numerator of the rigid-body estimate (`estimate_with`), which is
+/// exact at `ωi = 0`.)
 pub fn zero_spin_leans(input: &ImpactInput, lo: f64, hi: f64) -> [f64; 2] {
     let ImpactInput {
         mass_kg: m,
