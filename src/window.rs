@@ -325,19 +325,38 @@ impl Layout {
 /// with the grid cell `[t_c, t_{c+1}]` holding each and its two samples, in
 /// increasing order. A jump within [`JUMP_SIDE_RAD`] of a grid point is
 /// left out: it falls on that sample.
-fn jump_cells(grid: &[f64], touchdown: &Touchdown) -> Vec<(usize, f64)> {
+fn jump_cells(grid: &[f64], touchdown: &Touchdown) -> Jumps {
     let (lo, hi) = (grid[0], grid[grid.len() - 1]);
-    touchdown
-        .jump_leans(lo, hi)
-        .into_iter()
-        .filter(|x| x.is_finite())
-        .filter_map(|x| {
-            let (a, b) = (x - JUMP_SIDE_RAD, x + JUMP_SIDE_RAD);
-            // The first grid point at or above `a`.
-            let c = grid.partition_point(|&t| t < a);
-            (c >= 1 && c < grid.len() && b < grid[c]).then_some((c - 1, x))
-        })
-        .collect()
+    let mut jumps = Jumps::default();
+    for x in touchdown.jump_leans(lo, hi) {
+        if !x.is_finite() {
+            continue;
+        }
+        let (a, b) = (x - JUMP_SIDE_RAD, x + JUMP_SIDE_RAD);
+        // The first grid point at or above `a`.
+        let c = grid.partition_point(|&t| t < a);
+        if c >= 1 && c < grid.len() && b < grid[c] {
+            jumps.cells[jumps.len] = (c - 1, x);
+            jumps.len += 1;
+        }
+    }
+    jumps
+}
+
+/// The jumps of [`jump_cells`]: at most two (those of
+/// [`Touchdown::jump_leans`]), each with its grid cell and lean.
+#[derive(Debug, Clone, Copy, Default)]
+struct Jumps {
+    cells: [(usize, f64); 2],
+    len: usize,
+}
+
+impl std::ops::Deref for Jumps {
+    type Target = [(usize, f64)];
+
+    fn deref(&self) -> &[(usize, f64)] {
+        &self.cells[..self.len]
+    }
 }
 
 /// Whether the margin is compared across samples `k` and `k + 1` (no jump
@@ -855,11 +874,23 @@ struct Tracker {
     regular: bool,
     /// The next grid point refreshed in turn.
     cursor: usize,
+    scratch: Scratch,
 }
 
 /// A sampled local maximum the band keeps ([`Tracker`]'s `candidates`):
 /// sample index, and per side the maximum, its `ω0` and its moving end.
 type Hidden = (usize, [f64; 2], [f64; 2], [f64; 2]);
+
+/// Buffers [`Tracker::redecide`] reuses: under `paper` it runs at every
+/// `ω0` beside a jump.
+#[derive(Default)]
+struct Scratch {
+    candidates: Vec<Hidden>,
+    cells: Vec<(f64, f64, bool)>,
+    predicted: Vec<f64>,
+    taken: Vec<bool>,
+    edges: Vec<(f64, TrackedEdge)>,
+}
 
 /// A decision of the last full scan no longer holds at this `ω0`.
 struct Changed;
@@ -902,6 +933,7 @@ impl Tracker {
             scans: 0,
             regular: false,
             cursor: 0,
+            scratch: Scratch::default(),
         }
     }
 
@@ -1234,18 +1266,16 @@ impl Tracker {
         None
     }
 
-    /// What is kept of the maximum `found` on side `half` of candidate `j`
-    /// ([`search_half`]'s), and the `θ0` of the side's moving end: on a
-    /// side with a jump's sample at one end, the highest value seen there
-    /// (the maximum, or the candidate's own sample when that is no lower)
-    /// and that end's `θ0`; elsewhere `found` and NaN.
+    /// The maximum `found` on side `half` of candidate `j` as kept
+    /// ([`search_half`]'s: −∞ where it is the candidate's own sample), and
+    /// the `θ0` of the side's moving end, a jump's sample (NaN for none).
     fn hidden(&self, j: usize, half: usize, found: f64) -> (f64, f64) {
         let (a, b) = (j + half - 1, j + half);
         if broken(&self.layout.breaks, a) || !(self.moving(a) || self.moving(b)) {
             return (found, f64::NAN);
         }
         let e = if self.moving(a) { a } else { b };
-        (found.max(self.values[j]), self.thetas[e])
+        (found, self.thetas[e])
     }
 
     /// A bound on `|∂M/∂θ0|` beside sample `e`, from the rates shown there:
@@ -1285,14 +1315,18 @@ impl Tracker {
             }
             // A half with a jump's sample at an end moved with it: its
             // maximum is bounded with the local rate bounds of its ends, and
-            // the part it gained since from that sample's value now.
+            // the part it gained since from that sample's value now, unless
+            // the maximum was the candidate's own sample and that is the
+            // moving end (evaluated at every ω0, its sign watched: as a
+            // fixed half whose maximum is its sample, module docs).
             let (kept, gained) = if self.moving(a) || self.moving(b) {
                 let e = if self.moving(a) { a } else { b };
                 let grown = (self.thetas[e] - end[half]).abs();
                 let rate = self.local[a].max(self.local[b]);
                 (
                     m + rate * (w0 - at[half]).abs() < 0.0,
-                    self.values[e] + self.theta_slope_bound(e) * grown < 0.0,
+                    (e == j && m == f64::NEG_INFINITY)
+                        || self.values[e] + self.theta_slope_bound(e) * grown < 0.0,
                 )
             } else {
                 (m + self.rate * (w0 - at[half]).abs() < 0.0, true)
@@ -1338,12 +1372,28 @@ impl Tracker {
     /// edge, each taken by the one tracked edge of its direction predicted
     /// inside it (`Changed` if none or more than one).
     fn redecide(&mut self, td: &Touchdown, evaluations: &mut u32) -> Result<(), Changed> {
+        let mut scratch = std::mem::take(&mut self.scratch);
+        let result = self.redecide_with(td, evaluations, &mut scratch);
+        self.scratch = scratch;
+        result
+    }
+
+    /// [`Tracker::redecide`] in the buffers `scratch`.
+    fn redecide_with(
+        &mut self,
+        td: &Touchdown,
+        evaluations: &mut u32,
+        scratch: &mut Scratch,
+    ) -> Result<(), Changed> {
         self.flipped = false;
         let w0 = td.omega0_rad_s;
         let n = self.thetas.len();
         let t = &self.thetas;
-        let old = std::mem::take(&mut self.candidates);
-        let mut cells = Vec::new();
+        let old = &mut scratch.candidates;
+        old.clear();
+        std::mem::swap(old, &mut self.candidates);
+        let cells = &mut scratch.cells;
+        cells.clear();
         for j in 0..n - 1 {
             let (in0, in1) = (self.values[j] > 0.0, self.values[j + 1] > 0.0);
             if in0 != in1 {
@@ -1388,10 +1438,15 @@ impl Tracker {
         for &(j, _, _, _) in &self.candidates {
             self.is_candidate[j] = true;
         }
-        let predicted: Vec<f64> = self.edges.iter().map(|e| e.predict(w0).0).collect();
-        let mut taken = vec![false; self.edges.len()];
-        let mut edges = Vec::with_capacity(cells.len());
-        for (lo, hi, rising) in cells {
+        let predicted = &mut scratch.predicted;
+        predicted.clear();
+        predicted.extend(self.edges.iter().map(|e| e.predict(w0).0));
+        let taken = &mut scratch.taken;
+        taken.clear();
+        taken.resize(self.edges.len(), false);
+        let edges = &mut scratch.edges;
+        edges.clear();
+        for &(lo, hi, rising) in cells.iter() {
             let mut inside = (0..self.edges.len()).filter(|&i| {
                 !taken[i] && self.edges[i].rising == rising && (lo..=hi).contains(&predicted[i])
             });
@@ -1405,7 +1460,8 @@ impl Tracker {
             edges.push((predicted[i], edge));
         }
         edges.sort_by(|a, b| a.0.total_cmp(&b.0));
-        self.edges = edges.into_iter().map(|(_, e)| e).collect();
+        self.edges.clear();
+        self.edges.extend(edges.iter().map(|&(_, e)| e));
         Ok(())
     }
 

@@ -183,24 +183,13 @@ fn continuation_band_equals_the_full_scan_on_the_paper_problems() {
             // needs about 11 evaluations a window; measured 4.2–4.8 here
             // under `capture` with edges from one evaluation's tangent and
             // per-point rate bounds (6.2–7.1 before; 59–68 for the full
-            // scan). 12 flags a regression. Under `paper` the samples beside
-            // the jump at ωi = 0 (docs/model.md §4.2) cost more: 19 a window
-            // on paper-double, 53 on paper-single, whose jump sits 5 mrad
-            // past its window's edge with a margin of −0.01 J beside it, so
-            // that the half-cell there is maximised again at nearly every
-            // ω0 (133 and 102 for the full scan). Less than 0.6 of the full
-            // scan flags a regression there.
-            if rule == BalanceRule::Capture {
-                assert!(
-                    cont < 12.0,
-                    "{name} {rule:?}: {cont} evaluations per window"
-                );
-            } else {
-                assert!(
-                    cont < 0.6 * full,
-                    "{name} {rule:?}: {cont} evaluations per window (full scan {full})"
-                );
-            }
+            // scan), and 6.1–7.0 under `paper`, whose two samples beside the
+            // jump at ωi = 0 are evaluated at every ω0 (docs/model.md §4.5;
+            // 102–133 for the full scan). 12 flags a regression.
+            assert!(
+                cont < 12.0,
+                "{name} {rule:?}: {cont} evaluations per window"
+            );
         }
     }
 }
@@ -219,8 +208,9 @@ fn continuation_band_follows_windows_narrower_than_the_grid() {
         // The narrow window moves ~1.7e-4 rad per ω0, more than its width
         // allows a stale prediction to miss by; a full scan must hand each
         // edge its history (docs/model.md §4.5), or every ω0 is a full scan
-        // (126 evaluations a window under `paper` before). Measured 4.1–5.3
-        // with tangent edges (6.8–6.9 before); 12 flags a regression.
+        // (126 evaluations a window under `paper` before). Measured 4.1
+        // (`capture`) and 6.8 (`paper`, two of them the samples beside its
+        // jump at ωi = 0) with tangent edges; 12 flags a regression.
         assert!(
             cont < 12.0,
             "tiny feet {rule:?}: {cont} evaluations per window"
