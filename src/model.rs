@@ -385,11 +385,14 @@ impl Touchdown {
     /// the rotation (`ωi = 0`, [`impact::zero_spin_leans`]), across which
     /// the margin jumps (docs/model.md §3.6), increasing, NaN for none;
     /// under `capture`, whose margin is continuous, none.
+    ///
+    /// Only `|θ0| < π/2` is searched: beyond it the landing is a fall
+    /// whatever `ωi` ([`Touchdown::margin`]).
     pub fn jump_leans(&self, lo: f64, hi: f64) -> [f64; 2] {
         if self.rule != BalanceRule::Paper || !self.finite {
             return [f64::NAN; 2];
         }
-        impact::zero_spin_leans(&self.impact, lo, hi)
+        impact::zero_spin_leans(&self.impact, lo.max(-FRAC_PI_2), hi.min(FRAC_PI_2))
     }
 
     fn impact_input(&self, theta0_rad: f64) -> ImpactInput {

@@ -246,7 +246,8 @@ pub fn window(touchdown: &Touchdown, settings: &WindowSettings) -> Window {
 
 /// How far either side of a lean where the margin jumps
 /// ([`Touchdown::jump_leans`]) the full scan samples it: its one-sided
-/// limits, to within the margin's change over 1e-8 rad.
+/// limits, to within the margin's change over 1e-8 rad (less for a lean
+/// nearer a grid point, [`jump_cells`]).
 const JUMP_SIDE_RAD: f64 = 1e-8;
 
 /// The samples of the full scan at one touchdown (docs/model.md §4.2): the
@@ -264,7 +265,7 @@ struct Layout {
 
 impl Layout {
     /// The samples of `grid` with the jumps `cells` ([`jump_cells`]).
-    fn new(grid: &[f64], cells: &[(usize, f64)]) -> Layout {
+    fn new(grid: &[f64], cells: &[Jump]) -> Layout {
         let n = grid.len() + 2 * cells.len();
         let mut layout = Layout {
             thetas: Vec::with_capacity(n),
@@ -275,11 +276,11 @@ impl Layout {
             layout.thetas.push(t);
             layout.grid_of.push(Some(j));
             layout.breaks.push(false);
-            for &(_, lean) in cells.iter().filter(|c| c.0 == j) {
-                layout.thetas.push(lean - JUMP_SIDE_RAD);
+            for jump in cells.iter().filter(|c| c.cell == j) {
+                layout.thetas.push(jump.lean - jump.side);
                 layout.grid_of.push(None);
                 layout.breaks.push(true);
-                layout.thetas.push(lean + JUMP_SIDE_RAD);
+                layout.thetas.push(jump.lean + jump.side);
                 layout.grid_of.push(None);
                 layout.breaks.push(false);
             }
@@ -289,14 +290,14 @@ impl Layout {
 
     /// Move the jumps' samples to the leans of `cells`, the jumps of this
     /// layout in the same cells.
-    fn move_jumps(&mut self, cells: &[(usize, f64)]) {
-        let mut jump = cells.iter();
+    fn move_jumps(&mut self, cells: &[Jump]) {
+        let mut jumps = cells.iter();
         let mut k = 0;
         while k < self.thetas.len() {
             if self.grid_of[k].is_none() {
-                if let Some(&(_, lean)) = jump.next() {
-                    self.thetas[k] = lean - JUMP_SIDE_RAD;
-                    self.thetas[k + 1] = lean + JUMP_SIDE_RAD;
+                if let Some(jump) = jumps.next() {
+                    self.thetas[k] = jump.lean - jump.side;
+                    self.thetas[k + 1] = jump.lean + jump.side;
                 }
                 k += 2;
             } else {
@@ -321,40 +322,63 @@ impl Layout {
     }
 }
 
-/// The leans where `touchdown`'s margin jumps ([`Touchdown::jump_leans`])
-/// with the grid cell `[t_c, t_{c+1}]` holding each and its two samples, in
-/// increasing order. A jump within [`JUMP_SIDE_RAD`] of a grid point is
-/// left out: it falls on that sample.
+/// The leans strictly inside the grid where `touchdown`'s margin jumps
+/// ([`Touchdown::jump_leans`]), in increasing order, each with the grid cell
+/// `[t_c, t_{c+1}]` holding it and the offset of its two samples:
+/// [`JUMP_SIDE_RAD`], or half the distance to the nearer grid point if
+/// that is less, so that both lie inside the cell. A lean on a grid point
+/// itself is left out (that sample is one side's); so is a double root
+/// (two leans closer than 2 [`JUMP_SIDE_RAD`]: `ωi` touches 0 without
+/// changing sign, no jump).
 fn jump_cells(grid: &[f64], touchdown: &Touchdown) -> Jumps {
     let (lo, hi) = (grid[0], grid[grid.len() - 1]);
     let mut jumps = Jumps::default();
-    for x in touchdown.jump_leans(lo, hi) {
-        if !x.is_finite() {
+    let leans = touchdown.jump_leans(lo, hi);
+    if (leans[1] - leans[0]).abs() < 2.0 * JUMP_SIDE_RAD {
+        return jumps;
+    }
+    for x in leans {
+        // The first grid point at or above `x`.
+        let c = grid.partition_point(|&t| t < x);
+        if !x.is_finite() || c == 0 || c >= grid.len() {
             continue;
         }
-        let (a, b) = (x - JUMP_SIDE_RAD, x + JUMP_SIDE_RAD);
-        // The first grid point at or above `a`.
-        let c = grid.partition_point(|&t| t < a);
-        if c >= 1 && c < grid.len() && b < grid[c] {
-            jumps.cells[jumps.len] = (c - 1, x);
+        let side = JUMP_SIDE_RAD
+            .min(0.5 * (x - grid[c - 1]))
+            .min(0.5 * (grid[c] - x));
+        if side > 0.0 {
+            jumps.cells[jumps.len] = Jump {
+                cell: c - 1,
+                lean: x,
+                side,
+            };
             jumps.len += 1;
         }
     }
     jumps
 }
 
+/// A lean where the margin jumps, inside grid cell `cell`, sampled at
+/// `lean ± side` ([`jump_cells`]).
+#[derive(Debug, Clone, Copy, Default)]
+struct Jump {
+    cell: usize,
+    lean: f64,
+    side: f64,
+}
+
 /// The jumps of [`jump_cells`]: at most two (those of
-/// [`Touchdown::jump_leans`]), each with its grid cell and lean.
+/// [`Touchdown::jump_leans`]).
 #[derive(Debug, Clone, Copy, Default)]
 struct Jumps {
-    cells: [(usize, f64); 2],
+    cells: [Jump; 2],
     len: usize,
 }
 
 impl std::ops::Deref for Jumps {
-    type Target = [(usize, f64)];
+    type Target = [Jump];
 
-    fn deref(&self) -> &[(usize, f64)] {
+    fn deref(&self) -> &[Jump] {
         &self.cells[..self.len]
     }
 }
@@ -951,7 +975,7 @@ impl Tracker {
     fn rescan(&mut self, td: &Touchdown, evaluations: &mut u32) -> Vec<Interval> {
         let w0 = td.omega0_rad_s;
         let cells = jump_cells(&self.grid, td);
-        if self.layout.cells().ne(cells.iter().map(|c| c.0)) {
+        if self.layout.cells().ne(cells.iter().map(|c| c.cell)) {
             self.relayout(Layout::new(&self.grid, &cells));
         } else {
             self.layout.move_jumps(&cells);
@@ -1485,14 +1509,24 @@ impl Tracker {
         let jumps = self.layout.thetas.len() > self.grid.len();
         if self.rule_jumps {
             let cells = jump_cells(&self.grid, td);
-            if self.layout.cells().ne(cells.iter().map(|c| c.0)) {
+            if self.layout.cells().ne(cells.iter().map(|c| c.cell)) {
                 return Err(Changed);
             }
             if jumps {
                 self.layout.move_jumps(&cells);
                 for j in 0..n {
                     if self.moving(j) {
-                        self.thetas[j] = self.layout.thetas[j];
+                        // The cells ending at the sample move with it.
+                        let (old, new) = (self.thetas[j], self.layout.thetas[j]);
+                        for e in &mut self.edges {
+                            if e.lo == old {
+                                e.lo = new;
+                            }
+                            if e.hi == old {
+                                e.hi = new;
+                            }
+                        }
+                        self.thetas[j] = new;
                         self.refresh(td, j, evaluations)?;
                     }
                 }
@@ -1514,8 +1548,7 @@ impl Tracker {
                     is_candidate(&self.values, &self.layout.breaks, j) != self.is_candidate[j]
                 })
             });
-            // The cells beside a jump moved with it.
-            if self.flipped || moved || jumps {
+            if self.flipped || moved {
                 self.redecide(td, evaluations)?;
             }
             for k in 0..self.candidates.len() {

@@ -523,3 +523,60 @@ fn windows_agree_with_a_dense_scan_beside_the_paper_jump() {
         }
     }
 }
+
+/// A review's two cases (2026-12-17) where the jump samples were missing.
+/// First, a jump 5e-9 rad from a grid point: the problem of the stress
+/// test's seed 7, problem 6 (numbers the problem reader accepts), at
+/// ω0 = 13.9758 rad/s, whose `paper` jump lies at θ0 = 0.099999995. The
+/// grid point 0.1 gives only the heel side's value (−46.8 J against −146 J
+/// on the toe side), the samples then rose steadily, and the full scan
+/// missed the window (−0.0679, −0.0352) a dense scan finds. Second, a search
+/// range of [−π, π] (2π wide, a setting of the library's `WindowSettings`):
+/// the closed form refused it, though only |θ0| < π/2 can balance, and
+/// the full scan missed `paper-double`'s window (−0.1927, −0.1393) at
+/// ω0 = 12.116 rad/s. Both windows must now hold their middle, with edges
+/// passing the 1e-9 rad test.
+#[test]
+fn the_paper_jump_is_sampled_beside_a_grid_point_and_in_a_wide_range() {
+    let mut p = paper("paper-double");
+    p.gymnast.mass_kg = 87.26749605179282;
+    p.gymnast.toe_m = 0.21095760680951348;
+    p.gymnast.heel_m = 0.07364589962400973;
+    p.dismount.angular_momentum_kg_m2_s = 93.38974552690078;
+    p.dismount.vx0_m_s = 4.055329492291088;
+    p.dismount.vy0_m_s = -6.989781017221021;
+    p.model.impact_duration_s = 0.059484559347484235;
+    let near_grid = Touchdown::from_omega0(&p, BalanceRule::Paper, 13.975795515119897);
+    let jumps = near_grid.jump_leans(-1.5, 1.5);
+    assert!(
+        jumps.iter().any(|x| (x - 0.1).abs() < 1e-8),
+        "the jump is meant to lie within 1e-8 rad of the grid point 0.1: {jumps:?}"
+    );
+    let wide = WindowSettings {
+        theta0_lo_rad: -std::f64::consts::PI,
+        theta0_hi_rad: std::f64::consts::PI,
+        ..WindowSettings::default()
+    };
+    let double = paper("paper-double");
+    let wide_td = Touchdown::from_omega0(&double, BalanceRule::Paper, 12.116012547155);
+    for (label, td, settings, middle) in [
+        (
+            "jump beside a grid point",
+            &near_grid,
+            WindowSettings::default(),
+            -0.05,
+        ),
+        ("range [−π, π]", &wide_td, wide, -0.166),
+    ] {
+        assert!(td.margin(middle, None).margin_j > 0.0, "{label}");
+        let w = window(td, &settings);
+        let iv = w
+            .intervals
+            .iter()
+            .find(|iv| iv.theta0_min_rad < middle && middle < iv.theta0_max_rad)
+            .unwrap_or_else(|| panic!("{label}: no interval holds {middle}: {:?}", w.intervals));
+        let balanced = |t: f64| td.margin(t, None).margin_j > 0.0;
+        assert!(balanced(iv.theta0_min_rad + 1e-9) && !balanced(iv.theta0_min_rad - 1e-9));
+        assert!(balanced(iv.theta0_max_rad - 1e-9) && !balanced(iv.theta0_max_rad + 1e-9));
+    }
+}
