@@ -580,3 +580,105 @@ fn the_paper_jump_is_sampled_beside_a_grid_point_and_in_a_wide_range() {
         assert!(balanced(iv.theta0_max_rad - 1e-9) && !balanced(iv.theta0_max_rad + 1e-9));
     }
 }
+
+/// The stress test of docs/model.md §4.5 ("Stress tests"), kept so that it
+/// can be run again (`cargo test --release --test all stress_against_a_dense_scan
+/// -- --ignored --nocapture`; about 0.6 s a problem):
+/// random problems of nine kinds (plain; impacts of 5–9 ms; of 80–100 ms;
+/// feet of 0.5–10 mm; H of 170–260 and of 15–50 kg m²/s; vx0 of 3.5–6 m/s;
+/// random inertia ranges and radius curves; all of these mixed), both rules,
+/// a band of 300 ω0 compared window by window with the full scan, and every
+/// 10th window of both with a dense scan of 30 001 points (1e-4 rad). The
+/// count comes from `LANDING_STRESS_PROBLEMS` (default 20). Problems the
+/// reader rejects are skipped, as a user's would be.
+#[test]
+#[ignore]
+fn stress_against_a_dense_scan() {
+    let count: usize = std::env::var("LANDING_STRESS_PROBLEMS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(20);
+    let settings = WindowSettings::default();
+    let dense = linspace(settings.theta0_lo_rad, settings.theta0_hi_rad, 30_001);
+    let step = dense[1] - dense[0];
+    let mut rng = Seeded(2026);
+    let (mut done, mut tried, mut checked) = (0, 0, 0);
+    while done < count {
+        let kind = tried % 9;
+        tried += 1;
+        let mut u = |lo: f64, hi: f64| rng.uniform(lo, hi);
+        let (mut toe, mut heel) = (u(0.05, 0.3), u(0.02, 0.1));
+        let (mut h, mut vx, vy, mut dt) =
+            (u(50.0, 170.0), u(0.5, 3.5), u(-8.0, -4.0), u(0.005, 0.1));
+        let (mut imin, mut imax, mut curve) =
+            (6.63, 13.05, "[[6.63, 0.68], [13.05, 0.88]]".to_string());
+        match kind {
+            1 => dt = u(0.005, 0.009),
+            2 => dt = u(0.08, 0.1),
+            3 => (toe, heel) = ((u(-7.6, -4.6)).exp(), (u(-7.6, -4.6)).exp()),
+            4 => h = u(170.0, 260.0),
+            5 => h = u(15.0, 50.0),
+            6 => vx = u(3.5, 6.0),
+            7 | 8 => {
+                imin = u(4.0, 9.0);
+                imax = imin + u(1.0, 10.0);
+                let r0 = u(0.45, 0.85);
+                curve = format!(
+                    "[[{imin:?}, {r0:?}], [{imax:?}, {:?}]]",
+                    r0 + u(-0.05, 0.35)
+                );
+                if kind == 8 {
+                    dt = u(0.005, 0.1);
+                    h = u(20.0, 250.0);
+                    vx = u(0.0, 6.0);
+                }
+            }
+            _ => {}
+        }
+        let text = format!(
+            "name = \"stress\"\n[gymnast]\nheight_m = 1.71\nmass_kg = {:?}\ntoe_m = {toe:?}\nheel_m = {heel:?}\ninertia_min_kg_m2 = {imin:?}\ninertia_max_kg_m2 = {imax:?}\nradius_curve = {curve}\n[dismount]\nangular_momentum_kg_m2_s = {h:?}\nvx0_m_s = {vx:?}\nvy0_m_s = {vy:?}\n[model]\nimpact_duration_s = {dt:?}\ngravity_m_s2 = 9.81\n",
+            u(45.0, 95.0)
+        );
+        let Ok(p) = Problem::from_toml_str(&text, "stress.toml") else {
+            continue;
+        };
+        for rule in [BalanceRule::Capture, BalanceRule::Paper] {
+            let label = format!("stress problem {done} (kind {kind}):\n{text}\n");
+            band_matches_full_scan(&p, rule, 300, &settings, &label);
+            for w in band(&p, rule, 300, &settings).iter().step_by(10) {
+                let td = Touchdown::new(&p, rule, w.icm_kg_m2, w.omega0_rad_s);
+                let full = window(&td, &settings);
+                let inside: Vec<f64> = dense
+                    .iter()
+                    .copied()
+                    .filter(|&t| td.margin(t, None).margin_j > 0.0)
+                    .collect();
+                for (which, ivs) in [("band", &w.intervals), ("full scan", &full.intervals)] {
+                    let at = format!("{label}{rule:?} ω0 {} {which}: {ivs:?}", w.omega0_rad_s);
+                    let holds = |t: f64| {
+                        ivs.iter().any(|iv| {
+                            iv.theta0_min_rad - step <= t && t <= iv.theta0_max_rad + step
+                        })
+                    };
+                    for &t in &inside {
+                        assert!(holds(t), "{at}: balances at {t}");
+                    }
+                    for iv in ivs.iter().filter(|iv| iv.width_rad() > 2.0 * step) {
+                        assert!(
+                            inside
+                                .iter()
+                                .any(|&t| iv.theta0_min_rad <= t && t <= iv.theta0_max_rad),
+                            "{at}: no dense point balances in {iv:?}"
+                        );
+                    }
+                }
+                checked += 1;
+            }
+        }
+        done += 1;
+    }
+    eprintln!(
+        "{done} problems ({} rejected), {checked} windows checked densely",
+        tried - done
+    );
+}
