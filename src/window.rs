@@ -289,15 +289,19 @@ impl Layout {
     }
 
     /// Move the jumps' samples to the leans of `cells`, the jumps of this
-    /// layout in the same cells.
-    fn move_jumps(&mut self, cells: &[Jump]) {
+    /// layout in the same cells, telling `moved` each sample's old and new
+    /// `θ0`.
+    fn move_jumps(&mut self, cells: &[Jump], mut moved: impl FnMut(f64, f64)) {
         let mut jumps = cells.iter();
         let mut k = 0;
         while k < self.thetas.len() {
             if self.grid_of[k].is_none() {
                 if let Some(jump) = jumps.next() {
-                    self.thetas[k] = jump.lean - jump.side;
-                    self.thetas[k + 1] = jump.lean + jump.side;
+                    for (slot, new) in [(k, jump.lean - jump.side), (k + 1, jump.lean + jump.side)]
+                    {
+                        moved(self.thetas[slot], new);
+                        self.thetas[slot] = new;
+                    }
                 }
                 k += 2;
             } else {
@@ -849,7 +853,6 @@ struct Tracker {
     /// jumps' samples, [`Layout`]), whose `θ0` every array below follows.
     grid: Vec<f64>,
     layout: Layout,
-    thetas: Vec<f64>,
     /// Grid margins, the `ω0` each was evaluated at, and its impact root.
     values: Vec<f64>,
     at: Vec<f64>,
@@ -930,18 +933,17 @@ fn padded(mut reaches: Vec<f64>) -> Vec<f64> {
 
 impl Tracker {
     fn new(settings: &WindowSettings, rule: BalanceRule) -> Self {
-        let thetas = grid(settings);
-        let n = thetas.len();
+        let grid = grid(settings);
+        let n = grid.len();
         Tracker {
             settings: *settings,
-            layout: Layout::new(&thetas, &[]),
-            grid: thetas.clone(),
+            layout: Layout::new(&grid, &[]),
+            grid,
             values: vec![f64::NAN; n],
             at: vec![f64::NAN; n],
             guesses: vec![f64::NAN; n],
             drifts: vec![f64::NAN; n],
             guessed_at: vec![f64::NAN; n],
-            thetas,
             candidates: Vec::new(),
             is_candidate: vec![false; n],
             reach_sign: padded(vec![stored_reach(f64::NAN); n]),
@@ -978,10 +980,11 @@ impl Tracker {
         if self.layout.cells().ne(cells.iter().map(|c| c.cell)) {
             self.relayout(Layout::new(&self.grid, &cells));
         } else {
-            self.layout.move_jumps(&cells);
-            self.thetas.clone_from(&self.layout.thetas);
+            self.layout.move_jumps(&cells, |_, _| {});
         }
-        let mut roots: Vec<f64> = (0..self.thetas.len()).map(|j| self.guess(j, w0)).collect();
+        let mut roots: Vec<f64> = (0..self.layout.thetas.len())
+            .map(|j| self.guess(j, w0))
+            .collect();
         let (scan, spent) = full_scan(td, &self.layout, &mut roots, &self.settings);
         *evaluations += spent;
         for (j, &root) in roots.iter().enumerate() {
@@ -1073,7 +1076,6 @@ impl Tracker {
         self.dist = vec![0.0; n + 1 + SCAN_LANES];
         self.candidates.clear();
         self.cursor %= n;
-        self.thetas.clone_from(&layout.thetas);
         self.layout = layout;
     }
 
@@ -1097,7 +1099,7 @@ impl Tracker {
         }
         self.values[j] = m;
         self.at[j] = w0;
-        let n = self.thetas.len();
+        let n = self.layout.thetas.len();
         // A raised bound of `j` raises its neighbours' too, and with them
         // their signs' reaches and the comparisons they take part in. (A
         // raised chunk bound is caught by `check_grid`, which then
@@ -1125,7 +1127,7 @@ impl Tracker {
     /// rate bound of `j` and its two neighbours, and at least the chunk's
     /// bound over [`LOCAL_RATE_SPAN`].
     fn set_local(&mut self, j: usize) {
-        let n = self.thetas.len();
+        let n = self.layout.thetas.len();
         self.local[j] = self.rates[j.saturating_sub(1)..(j + 2).min(n)]
             .iter()
             .fold(self.rate / LOCAL_RATE_SPAN, |a, &b| a.max(b));
@@ -1139,7 +1141,7 @@ impl Tracker {
             return Ok(());
         }
         let guess = self.guess(j, w0);
-        let s = td.margin(self.thetas[j], guess.is_finite().then_some(guess));
+        let s = td.margin(self.layout.thetas[j], guess.is_finite().then_some(guess));
         *evaluations += 1;
         self.fresh.push(j);
         self.store_root(j, s.omega_i_rad_s, w0);
@@ -1178,7 +1180,7 @@ impl Tracker {
     /// Recompute every local rate bound and every reach (after a full scan,
     /// or when the chunk's rate bound rose).
     fn update_all_reaches(&mut self) {
-        let n = self.thetas.len();
+        let n = self.layout.thetas.len();
         for j in 0..n {
             self.set_local(j);
         }
@@ -1203,7 +1205,7 @@ impl Tracker {
     /// it decides the local-maximum pattern: a point inside the grid at or
     /// below zero is compared with both neighbours.
     fn pair_reach(&self, k: usize) -> f64 {
-        let n = self.thetas.len();
+        let n = self.layout.thetas.len();
         if k + 1 >= n || broken(&self.layout.breaks, k) {
             return f64::INFINITY;
         }
@@ -1269,7 +1271,7 @@ impl Tracker {
     /// which the compiler turns into vector code, reading past the grid
     /// into the padding (distance 0: never expired).
     fn first_expired(&self, from: usize) -> Option<usize> {
-        let n = self.thetas.len();
+        let n = self.layout.thetas.len();
         let mut start = from;
         while start < n {
             let d = self.dist.get(start..=start + SCAN_LANES)?;
@@ -1299,18 +1301,19 @@ impl Tracker {
             return (found, f64::NAN);
         }
         let e = if self.moving(a) { a } else { b };
-        (found, self.thetas[e])
+        (found, self.layout.thetas[e])
     }
 
     /// A bound on `|∂M/∂θ0|` beside sample `e`, from the rates shown there:
     /// [`RATE_SAFETY`] times the largest difference quotient of the
     /// samples within two of `e` (not across a jump).
     fn theta_slope_bound(&self, e: usize) -> f64 {
-        let n = self.thetas.len();
+        let n = self.layout.thetas.len();
         let steepest = (e.saturating_sub(2)..(e + 2).min(n - 1))
             .filter(|&k| !broken(&self.layout.breaks, k))
             .map(|k| {
-                (self.values[k + 1] - self.values[k]).abs() / (self.thetas[k + 1] - self.thetas[k])
+                (self.values[k + 1] - self.values[k]).abs()
+                    / (self.layout.thetas[k + 1] - self.layout.thetas[k])
             })
             .filter(|q| q.is_finite())
             .fold(0.0, f64::max);
@@ -1345,7 +1348,7 @@ impl Tracker {
             // fixed half whose maximum is its sample, module docs).
             let (kept, gained) = if self.moving(a) || self.moving(b) {
                 let e = if self.moving(a) { a } else { b };
-                let grown = (self.thetas[e] - end[half]).abs();
+                let grown = (self.layout.thetas[e] - end[half]).abs();
                 let rate = self.local[a].max(self.local[b]);
                 (
                     m + rate * (w0 - at[half]).abs() < 0.0,
@@ -1360,9 +1363,9 @@ impl Tracker {
             }
             self.refresh(td, j, evaluations)?;
             let (lo, hi) = if half == 0 {
-                (self.thetas[j - 1], self.thetas[j])
+                (self.layout.thetas[j - 1], self.layout.thetas[j])
             } else {
-                (self.thetas[j], self.thetas[j + 1])
+                (self.layout.thetas[j], self.layout.thetas[j + 1])
             };
             let guess = self.guesses[j];
             let spent = std::cell::Cell::new(0u32);
@@ -1411,8 +1414,8 @@ impl Tracker {
     ) -> Result<(), Changed> {
         self.flipped = false;
         let w0 = td.omega0_rad_s;
-        let n = self.thetas.len();
-        let t = &self.thetas;
+        let n = self.layout.thetas.len();
+        let t = &self.layout.thetas;
         let old = &mut scratch.candidates;
         old.clear();
         std::mem::swap(old, &mut self.candidates);
@@ -1500,7 +1503,7 @@ impl Tracker {
             return Err(Changed);
         }
         let w0 = td.omega0_rad_s;
-        let n = self.thetas.len();
+        let n = self.layout.thetas.len();
         let mut rate = self.rate;
         self.fresh.clear();
         self.flipped = false;
@@ -1513,20 +1516,20 @@ impl Tracker {
                 return Err(Changed);
             }
             if jumps {
-                self.layout.move_jumps(&cells);
+                // The cells ending at a sample move with it.
+                let edges = &mut self.edges;
+                self.layout.move_jumps(&cells, |old, new| {
+                    for e in edges.iter_mut() {
+                        if e.lo == old {
+                            e.lo = new;
+                        }
+                        if e.hi == old {
+                            e.hi = new;
+                        }
+                    }
+                });
                 for j in 0..n {
                     if self.moving(j) {
-                        // The cells ending at the sample move with it.
-                        let (old, new) = (self.thetas[j], self.layout.thetas[j]);
-                        for e in &mut self.edges {
-                            if e.lo == old {
-                                e.lo = new;
-                            }
-                            if e.hi == old {
-                                e.hi = new;
-                            }
-                        }
-                        self.thetas[j] = new;
                         self.refresh(td, j, evaluations)?;
                     }
                 }
@@ -1603,7 +1606,7 @@ impl Tracker {
             }
             e.record(w0, theta, slope);
         }
-        let (lo, hi) = (self.thetas[0], self.thetas[n - 1]);
+        let (lo, hi) = (self.layout.thetas[0], self.layout.thetas[n - 1]);
         let (intervals, regular) = pair(
             self.edges.iter().map(|e| (e.theta(), e.rising)),
             self.values[0] > 0.0,
