@@ -2,7 +2,7 @@
 
 use crate::common::paper;
 use landing::model::Touchdown;
-use landing::window::{band, intervals, linspace, window, WindowSettings, BAND_CHUNK};
+use landing::window::{band, intervals, linspace, window, Interval, WindowSettings, BAND_CHUNK};
 use landing::{BalanceRule, Problem};
 
 /// The issue asks for edges accurate to 1e-9 rad: 1e-9 rad inside each
@@ -496,28 +496,10 @@ fn windows_agree_with_a_dense_scan_beside_the_paper_jump() {
             for w in windows.iter().step_by(10) {
                 let td = Touchdown::new(&p, rule, w.icm_kg_m2, w.omega0_rad_s);
                 let full = window(&td, &settings);
-                let inside: Vec<f64> = dense
-                    .iter()
-                    .copied()
-                    .filter(|&t| td.margin(t, None).margin_j > 0.0)
-                    .collect();
+                let inside = balancing(&td, &dense);
                 for (which, ivs) in [("band", &w.intervals), ("full scan", &full.intervals)] {
                     let at = format!("{label} {rule:?} ω0 {} {which}: {ivs:?}", w.omega0_rad_s);
-                    for &t in &inside {
-                        assert!(
-                            ivs.iter()
-                                .any(|iv| iv.theta0_min_rad <= t && t <= iv.theta0_max_rad),
-                            "{at}: balances at {t}"
-                        );
-                    }
-                    for iv in ivs.iter().filter(|iv| iv.width_rad() > 2.0 * step) {
-                        assert!(
-                            inside
-                                .iter()
-                                .any(|&t| iv.theta0_min_rad <= t && t <= iv.theta0_max_rad),
-                            "{at}: no dense point balances in {iv:?}"
-                        );
-                    }
+                    assert_dense_agreement(ivs, &inside, step, 0.0, &at);
                 }
             }
         }
@@ -648,29 +630,10 @@ fn stress_against_a_dense_scan() {
             for w in band(&p, rule, 300, &settings).iter().step_by(10) {
                 let td = Touchdown::new(&p, rule, w.icm_kg_m2, w.omega0_rad_s);
                 let full = window(&td, &settings);
-                let inside: Vec<f64> = dense
-                    .iter()
-                    .copied()
-                    .filter(|&t| td.margin(t, None).margin_j > 0.0)
-                    .collect();
+                let inside = balancing(&td, &dense);
                 for (which, ivs) in [("band", &w.intervals), ("full scan", &full.intervals)] {
                     let at = format!("{label}{rule:?} ω0 {} {which}: {ivs:?}", w.omega0_rad_s);
-                    let holds = |t: f64| {
-                        ivs.iter().any(|iv| {
-                            iv.theta0_min_rad - step <= t && t <= iv.theta0_max_rad + step
-                        })
-                    };
-                    for &t in &inside {
-                        assert!(holds(t), "{at}: balances at {t}");
-                    }
-                    for iv in ivs.iter().filter(|iv| iv.width_rad() > 2.0 * step) {
-                        assert!(
-                            inside
-                                .iter()
-                                .any(|&t| iv.theta0_min_rad <= t && t <= iv.theta0_max_rad),
-                            "{at}: no dense point balances in {iv:?}"
-                        );
-                    }
+                    assert_dense_agreement(ivs, &inside, step, step, &at);
                 }
                 checked += 1;
             }
@@ -681,4 +644,34 @@ fn stress_against_a_dense_scan() {
         "{done} problems ({} rejected), {checked} windows checked densely",
         tried - done
     );
+}
+
+/// The leans of `dense` where `td` balances (margin > 0).
+fn balancing(td: &Touchdown, dense: &[f64]) -> Vec<f64> {
+    dense
+        .iter()
+        .copied()
+        .filter(|&t| td.margin(t, None).margin_j > 0.0)
+        .collect()
+}
+
+/// Agreement with a dense scan of step `step`: every lean of `inside`
+/// ([`balancing`]) lies in an interval of `ivs` widened by `slack` either
+/// side, and every interval wider than two steps holds one of them.
+fn assert_dense_agreement(ivs: &[Interval], inside: &[f64], step: f64, slack: f64, at: &str) {
+    for &t in inside {
+        assert!(
+            ivs.iter()
+                .any(|iv| iv.theta0_min_rad - slack <= t && t <= iv.theta0_max_rad + slack),
+            "{at}: balances at {t}"
+        );
+    }
+    for iv in ivs.iter().filter(|iv| iv.width_rad() > 2.0 * step) {
+        assert!(
+            inside
+                .iter()
+                .any(|&t| iv.theta0_min_rad <= t && t <= iv.theta0_max_rad),
+            "{at}: no dense point balances in {iv:?}"
+        );
+    }
 }
