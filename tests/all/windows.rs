@@ -440,14 +440,24 @@ fn check_ends(p: &Problem, rule: BalanceRule, settings: &WindowSettings) -> usiz
 /// points whose samples rise steadily: the full scan saw no local maximum
 /// and missed a 0.056 rad window around θ0 = 0.15 rad.
 fn jump_beside_window() -> Problem {
+    stress_variant(
+        [80.48386695825057, 0.26137641535151557, 0.08027992099714605],
+        [60.61881315181377, 3.594330603909823, -7.539779699286011],
+        0.014948391071853542,
+    )
+}
+
+/// `paper-double` with the stress test's gymnast (mass, toe, heel), dismount
+/// (H, vx0, vy0) and impact duration.
+fn stress_variant([mass, toe, heel]: [f64; 3], [h, vx0, vy0]: [f64; 3], dt: f64) -> Problem {
     let mut p = paper("paper-double");
-    p.gymnast.mass_kg = 80.48386695825057;
-    p.gymnast.toe_m = 0.26137641535151557;
-    p.gymnast.heel_m = 0.08027992099714605;
-    p.dismount.angular_momentum_kg_m2_s = 60.61881315181377;
-    p.dismount.vx0_m_s = 3.594330603909823;
-    p.dismount.vy0_m_s = -7.539779699286011;
-    p.model.impact_duration_s = 0.014948391071853542;
+    p.gymnast.mass_kg = mass;
+    p.gymnast.toe_m = toe;
+    p.gymnast.heel_m = heel;
+    p.dismount.angular_momentum_kg_m2_s = h;
+    p.dismount.vx0_m_s = vx0;
+    p.dismount.vy0_m_s = vy0;
+    p.model.impact_duration_s = dt;
     p
 }
 
@@ -520,14 +530,11 @@ fn windows_agree_with_a_dense_scan_beside_the_paper_jump() {
 /// passing the 1e-9 rad test.
 #[test]
 fn the_paper_jump_is_sampled_beside_a_grid_point_and_in_a_wide_range() {
-    let mut p = paper("paper-double");
-    p.gymnast.mass_kg = 87.26749605179282;
-    p.gymnast.toe_m = 0.21095760680951348;
-    p.gymnast.heel_m = 0.07364589962400973;
-    p.dismount.angular_momentum_kg_m2_s = 93.38974552690078;
-    p.dismount.vx0_m_s = 4.055329492291088;
-    p.dismount.vy0_m_s = -6.989781017221021;
-    p.model.impact_duration_s = 0.059484559347484235;
+    let p = stress_variant(
+        [87.26749605179282, 0.21095760680951348, 0.07364589962400973],
+        [93.38974552690078, 4.055329492291088, -6.989781017221021],
+        0.059484559347484235,
+    );
     let near_grid = Touchdown::from_omega0(&p, BalanceRule::Paper, 13.975795515119897);
     let jumps = near_grid.jump_leans(-1.5, 1.5);
     assert!(
