@@ -242,6 +242,18 @@ pub fn quarter_turn_cos(input: &ImpactInput) -> f64 {
 
 /// [`estimate`] with `cos(ω0 Δt / 4)` given ([`quarter_turn_cos`]).
 fn estimate_with(input: &ImpactInput, frame: &Frame, quarter_turn_cos: f64) -> f64 {
+    let (m, r) = (input.mass_kg, input.r_m);
+    let (spin, a, b) = zero_spin_terms(input);
+    (spin + a * frame.cos + b * frame.sin) / (input.icm_kg_m2 + m * r * r * quarter_turn_cos)
+}
+
+/// Eq. 3 at `ωi = 0` (feet stopped at once: `vxi = vyi = 0`,
+/// `Jx = −m vx0`, `Jy = m (g Δt − vy0)`, `θavg = φ = θ0 + ω0 Δt/4`), as the
+/// terms `(Icm ω0, a, b)` of `Icm ω0 + a cos φ + b sin φ` with
+/// `a = −m r vx0`, `b = m r (g Δt − vy0)`: the numerator of the rigid-body
+/// estimate ([`estimate_with`]), and zero at the leans of
+/// [`zero_spin_leans`].
+fn zero_spin_terms(input: &ImpactInput) -> (f64, f64, f64) {
     let ImpactInput {
         mass_kg: m,
         icm_kg_m2: icm,
@@ -253,9 +265,9 @@ fn estimate_with(input: &ImpactInput, frame: &Frame, quarter_turn_cos: f64) -> f
         omega0_rad_s: w0,
         ..
     } = *input;
-    let (sa, ca) = (frame.sin, frame.cos);
-    (icm * w0 - m * r * vx0 * ca + m * r * (g * dt - vy0) * sa)
-        / (icm + m * r * r * quarter_turn_cos)
+    // `−(m r vx0)` multiplied by `cos φ` and added is, bit for bit,
+    // `m r vx0 cos φ` subtracted (negation is exact).
+    (icm * w0, -(m * r * vx0), m * r * (g * dt - vy0))
 }
 
 /// Widest step away from the estimate when growing the bracket (rad/s). The
@@ -948,37 +960,23 @@ pub fn theta_i(input: &ImpactInput, omega_i_rad_s: f64) -> f64 {
 /// own `θ0` is ignored), in increasing order, NaN for none: where the
 /// `paper` rule's margin jumps (docs/model.md §3.6, §4.2).
 ///
-/// At `ωi = 0` the feet-stop conditions give `vxi = vyi = 0`, so eqs. 1–2
-/// give `Jx = −m vx0`, `Jy = m (g Δt − vy0)`, and `θavg = φ = θ0 + ω0 Δt/4`;
-/// eq. 3 becomes `−Icm ω0 = m r (−vx0 cos φ + (g Δt − vy0) sin φ)`, that is
-/// `R sin(φ + α) = C` with `P = −vx0`, `Q = g Δt − vy0`, `R = hypot(P, Q)`,
-/// `α = atan2(P, Q)`, `C = −Icm ω0 / (m r)`: `φ = asin(C/R) − α` or
-/// `π − asin(C/R) − α`, each modulo 2π. A range shorter than 2π holds at
-/// most one of each family. (`R sin(φ + α) − C` is, times `m r`, the
-/// numerator of the rigid-body estimate (`estimate_with`), which is
-/// exact at `ωi = 0`.)
+/// Eq. 3 at `ωi = 0` is `Icm ω0 + a cos φ + b sin φ = 0`
+/// ([`zero_spin_terms`]: `a = −m r vx0`, `b = m r (g Δt − vy0)`,
+/// `φ = θ0 + ω0 Δt/4`), that is `R sin(φ + α) = −Icm ω0` with
+/// `R = hypot(a, b)`, `α = atan2(a, b)`: `φ = asin(−Icm ω0 / R) − α` or
+/// `π − asin(−Icm ω0 / R) − α`, each modulo 2π. A range shorter than 2π
+/// holds at most one of each family.
 pub fn zero_spin_leans(input: &ImpactInput, lo: f64, hi: f64) -> [f64; 2] {
-    let ImpactInput {
-        mass_kg: m,
-        icm_kg_m2: icm,
-        r_m: r,
-        gravity_m_s2: g,
-        impact_duration_s: dt,
-        vx0_m_s: vx0,
-        vy0_m_s: vy0,
-        omega0_rad_s: w0,
-        ..
-    } = *input;
-    let (p, q) = (-vx0, g * dt - vy0);
-    let ratio = -icm * w0 / (m * r) / p.hypot(q);
+    let (spin, a, b) = zero_spin_terms(input);
+    let ratio = -spin / a.hypot(b);
     let mut out = [f64::NAN; 2];
     // False for NaN as well.
     let solvable = ratio.abs() <= 1.0 && hi - lo < std::f64::consts::TAU;
     if !solvable {
         return out;
     }
-    let (alpha, base) = (p.atan2(q), ratio.asin());
-    let shift = w0 * dt / 4.0;
+    let (alpha, base) = (a.atan2(b), ratio.asin());
+    let shift = input.omega0_rad_s * input.impact_duration_s / 4.0;
     let tau = std::f64::consts::TAU;
     for (k, phi) in [base - alpha, std::f64::consts::PI - base - alpha]
         .into_iter()
