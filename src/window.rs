@@ -106,6 +106,9 @@ use crate::model::{Tangent, Touchdown};
 use crate::problem::Problem;
 use crate::roots;
 
+mod intervals;
+pub use intervals::Intervals;
+
 /// How the `θ0` axis is searched.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WindowSettings {
@@ -180,8 +183,9 @@ pub struct Window {
     pub theta_f_min_rad: f64,
     /// Static window, fall-backward edge (rad).
     pub theta_f_max_rad: f64,
-    /// In increasing `θ0`; empty when no `θ0` balances.
-    pub intervals: Vec<Interval>,
+    /// In increasing `θ0`; empty when no `θ0` balances. Reads as a slice
+    /// ([`Intervals`]: inline up to two, so a band allocates none per window).
+    pub intervals: Intervals,
     /// Margin evaluations spent on this window (for the cost accounting in
     /// README.md; in a band, the continuation's or the full scan's).
     pub evaluations: u32,
@@ -394,7 +398,7 @@ fn broken(breaks: &[bool], k: usize) -> bool {
 }
 
 /// A window from its intervals.
-fn assemble(touchdown: &Touchdown, intervals: Vec<Interval>, evaluations: u32) -> Window {
+fn assemble(touchdown: &Touchdown, intervals: Intervals, evaluations: u32) -> Window {
     let body = touchdown.body();
     Window {
         omega0_rad_s: touchdown.omega0_rad_s,
@@ -470,7 +474,7 @@ pub fn intervals(margin: impl Fn(f64) -> f64, settings: &WindowSettings) -> (Vec
     let thetas = grid(settings);
     let margins: Vec<f64> = thetas.iter().map(|&t| margin(t)).collect();
     let scan = analyse(&margin, &thetas, &[], margins, settings.edge_tol_rad);
-    (scan.intervals, evaluations.get())
+    (scan.intervals.into(), evaluations.get())
 }
 
 /// The `θ0` grid of the full scan.
@@ -492,7 +496,7 @@ struct Scan {
     candidates: Vec<(usize, [f64; 2])>,
     /// Every edge, in increasing `θ0`.
     edges: Vec<ScanEdge>,
-    intervals: Vec<Interval>,
+    intervals: Intervals,
     /// The edges alternated rising, falling (always, for a continuous
     /// margin).
     regular: bool,
@@ -624,8 +628,8 @@ fn pair(
     open_at_lo: bool,
     lo: f64,
     hi: f64,
-) -> (Vec<Interval>, bool) {
-    let mut out = Vec::new();
+) -> (Intervals, bool) {
+    let mut out = Intervals::new();
     let mut regular = true;
     // The open interval's start, and whether that start is the search bound.
     let mut open = open_at_lo.then_some((lo, true));
@@ -974,7 +978,7 @@ impl Tracker {
     }
 
     /// The full scan at this `ω0`, restarting the bookkeeping from it.
-    fn rescan(&mut self, td: &Touchdown, evaluations: &mut u32) -> Vec<Interval> {
+    fn rescan(&mut self, td: &Touchdown, evaluations: &mut u32) -> Intervals {
         let w0 = td.omega0_rad_s;
         let cells = jump_cells(&self.grid, td);
         if self.layout.cells().ne(cells.iter().map(|c| c.cell)) {
@@ -1494,11 +1498,7 @@ impl Tracker {
 
     /// The intervals at this `ω0` by continuation, or `Changed` if a
     /// decision of the last full scan may no longer hold.
-    fn continue_to(
-        &mut self,
-        td: &Touchdown,
-        evaluations: &mut u32,
-    ) -> Result<Vec<Interval>, Changed> {
+    fn continue_to(&mut self, td: &Touchdown, evaluations: &mut u32) -> Result<Intervals, Changed> {
         if self.scans < 2 || !self.regular {
             return Err(Changed);
         }
