@@ -99,6 +99,8 @@
 //! the full scan disagree on 300 hard random problems (780 000 windows),
 //! and both agreeing with a dense scan on 36 000 windows.
 
+use std::f64::consts::FRAC_PI_2;
+
 use serde::Serialize;
 
 use crate::balance::BalanceRule;
@@ -110,18 +112,46 @@ mod intervals;
 pub use intervals::Intervals;
 
 /// How the `θ0` axis is searched.
+///
+/// Any values are accepted, and searched as [`WindowSettings::searched`]
+/// says: a range reaching past the model's domain `|θ0| < π/2` (or
+/// infinite) is searched to its edge, where every landing falls (docs/model.md
+/// §4.2, §5.2), so the window is the one asked for; an empty range (`lo ≥ hi`
+/// once clipped) or a NaN bound searches nothing and every window is empty;
+/// the grid has 2 to [`MAX_SCAN_POINTS`] points.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WindowSettings {
     /// Lowest `θ0` searched (rad).
     pub theta0_lo_rad: f64,
     /// Highest `θ0` searched (rad).
     pub theta0_hi_rad: f64,
-    /// Grid points, ends included.
+    /// Grid points, ends included (at least 2, at most [`MAX_SCAN_POINTS`]).
     pub scan_points: usize,
     /// Edge tolerance in `θ0` (rad) of the full scan; the band's
     /// continuation brackets each edge to the larger of this and
     /// [`BAND_EDGE_TOL_RAD`].
     pub edge_tol_rad: f64,
+}
+
+/// The most grid points a full scan uses: a larger
+/// [`WindowSettings::scan_points`] is taken as this (0.8 MB of leans, a
+/// spacing of 3e-5 rad over the model's domain).
+pub const MAX_SCAN_POINTS: usize = 100_000;
+
+impl WindowSettings {
+    /// The `θ0` range `[lo, hi]` the window functions search: the settings'
+    /// range clipped to the model's domain `[−π/2, π/2]` (beyond it the
+    /// margin is −∞, a fall, so clipping loses no interval and an infinite
+    /// bound means "to the domain's edge"); `None` when that is empty
+    /// (`lo ≥ hi`) or a bound is NaN: nothing is searched.
+    pub fn searched(&self) -> Option<(f64, f64)> {
+        let (lo, hi) = (self.theta0_lo_rad, self.theta0_hi_rad);
+        if lo.is_nan() || hi.is_nan() {
+            return None;
+        }
+        let (lo, hi) = (lo.max(-FRAC_PI_2), hi.min(FRAC_PI_2));
+        (lo < hi).then_some((lo, hi))
+    }
 }
 
 impl Default for WindowSettings {
@@ -242,6 +272,9 @@ const MAX_EDGE_STEPS: usize = 8;
 /// The landing window of one touchdown configuration, by the full scan.
 pub fn window(touchdown: &Touchdown, settings: &WindowSettings) -> Window {
     let grid = grid(settings);
+    if grid.is_empty() {
+        return assemble(touchdown, Intervals::new(), 0);
+    }
     let layout = Layout::new(&grid, &jump_cells(&grid, touchdown));
     let mut guesses = vec![f64::NAN; layout.thetas.len()];
     let (scan, evaluations) = full_scan(touchdown, &layout, &mut guesses, settings);
@@ -472,18 +505,21 @@ pub fn intervals(margin: impl Fn(f64) -> f64, settings: &WindowSettings) -> (Vec
         margin(theta0)
     };
     let thetas = grid(settings);
+    if thetas.is_empty() {
+        return (Vec::new(), 0);
+    }
     let margins: Vec<f64> = thetas.iter().map(|&t| margin(t)).collect();
     let scan = analyse(&margin, &thetas, &[], margins, settings.edge_tol_rad);
     (scan.intervals.into(), evaluations.get())
 }
 
-/// The `θ0` grid of the full scan.
+/// The `θ0` grid of the full scan over [`WindowSettings::searched`]
+/// (empty when nothing is searched).
 fn grid(settings: &WindowSettings) -> Vec<f64> {
-    linspace(
-        settings.theta0_lo_rad,
-        settings.theta0_hi_rad,
-        settings.scan_points.max(2),
-    )
+    match settings.searched() {
+        Some((lo, hi)) => linspace(lo, hi, settings.scan_points.clamp(2, MAX_SCAN_POINTS)),
+        None => Vec::new(),
+    }
 }
 
 /// What the full scan decided, kept so that the band's continuation can
@@ -722,6 +758,18 @@ fn band_chunk(
     omegas: &[f64],
     settings: &WindowSettings,
 ) -> Vec<Window> {
+    if settings.searched().is_none() {
+        return omegas
+            .iter()
+            .map(|&w0| {
+                assemble(
+                    &Touchdown::from_omega0(problem, rule, w0),
+                    Intervals::new(),
+                    0,
+                )
+            })
+            .collect();
+    }
     let mut tracker = Tracker::new(settings, rule);
     omegas
         .iter()

@@ -380,6 +380,106 @@ fn a_window_reaching_the_search_bound_is_cut_not_an_edge() {
     }
 }
 
+/// Window settings outside what a search means (library callers only: the
+/// command line and Python use the defaults) are searched as
+/// `WindowSettings::searched` documents (docs/model.md §4.2), never giving a
+/// made-up window or an allocation failure. Before 2026-12-17 (2e976bb):
+/// `(−∞, ∞)` and every infinite bound gave an empty window (this test
+/// fails there at its first case), a reversed range `(1.5, −1.5)` a window
+/// of one interval (a sweep of hostile settings, /tmp/wsweep), and
+/// `usize::MAX` grid points asked `linspace` for that many values.
+///
+/// - A range reaching past the domain `|θ0| < π/2` (infinite, ±10, ±1e300)
+///   finds the intervals of the default range ±1.5 rad: the paper-double
+///   windows lie within [−0.32, −0.04] rad (docs/model.md §4.3), and every
+///   landing beyond π/2 falls. The grid differs, so the edges agree to the
+///   tolerance of the edge refinement (each is to 1e-12 rad; 1e-9 allowed).
+/// - An empty range (reversed, a point) or a NaN bound searches nothing:
+///   no interval, no evaluation, in `window`, `band` and `intervals`.
+/// - `usize::MAX` grid points are capped (100 000: a 3e-5 rad grid), and
+///   find the same intervals.
+#[test]
+fn window_settings_beyond_a_search_are_searched_as_documented() {
+    let p = paper("paper-double");
+    let d = WindowSettings::default();
+    let with = |lo: f64, hi: f64| WindowSettings {
+        theta0_lo_rad: lo,
+        theta0_hi_rad: hi,
+        ..d
+    };
+    let inf = f64::INFINITY;
+    for rule in [BalanceRule::Capture, BalanceRule::Paper] {
+        let td = Touchdown::from_omega0(&p, rule, 11.0);
+        let reference = window(&td, &d);
+        assert_eq!(reference.intervals.len(), 1, "{rule:?}: the paper window");
+        let same = |label: &str, got: &[Interval]| {
+            assert_eq!(
+                got.len(),
+                reference.intervals.len(),
+                "{rule:?} {label}: {got:?}"
+            );
+            for (a, b) in got.iter().zip(reference.intervals.iter()) {
+                assert!(
+                    (a.theta0_min_rad - b.theta0_min_rad).abs() < 1e-9
+                        && (a.theta0_max_rad - b.theta0_max_rad).abs() < 1e-9
+                        && !a.is_cut(),
+                    "{rule:?} {label}: {a:?} against {b:?}"
+                );
+            }
+        };
+        for (lo, hi) in [(-inf, inf), (-10.0, 10.0), (-1e300, 1e300), (-inf, 1.5)] {
+            let s = with(lo, hi);
+            same(&format!("[{lo}, {hi}]"), &window(&td, &s).intervals);
+            let b = band(&p, rule, 5, &s);
+            let b_ref = band(&p, rule, 5, &d);
+            for (w, r) in b.iter().zip(&b_ref) {
+                assert_eq!(
+                    w.intervals.len(),
+                    r.intervals.len(),
+                    "{rule:?} band [{lo}, {hi}]"
+                );
+            }
+        }
+        let many = WindowSettings {
+            scan_points: usize::MAX,
+            ..d
+        };
+        same("usize::MAX points", &window(&td, &many).intervals);
+        for (lo, hi) in [
+            (1.5, -1.5),
+            (0.3, 0.3),
+            (f64::NAN, 1.5),
+            (-1.5, f64::NAN),
+            (inf, -inf),
+        ] {
+            let s = with(lo, hi);
+            let w = window(&td, &s);
+            assert!(
+                w.intervals.is_empty() && w.evaluations == 0,
+                "{rule:?} [{lo}, {hi}]: {w:?}"
+            );
+            for w in band(&p, rule, 5, &s) {
+                assert!(
+                    w.intervals.is_empty() && w.evaluations == 0,
+                    "{rule:?} band [{lo}, {hi}]"
+                );
+            }
+        }
+    }
+    // A margin positive on (−0.1, 0.1): found whole from an infinite range,
+    // nothing from a reversed one.
+    let (found, _) = intervals(|x| 0.01 - x * x, &with(-inf, inf));
+    assert_eq!(found.len(), 1);
+    assert!(
+        (found[0].theta0_min_rad + 0.1).abs() < 1e-9
+            && (found[0].theta0_max_rad - 0.1).abs() < 1e-9
+    );
+    assert_eq!(
+        intervals(|x| 0.01 - x * x, &with(0.5, -0.5)),
+        (Vec::new(), 0)
+    );
+}
+
 /// The cut flags of the continuation band are the full scan's: the paper
 /// window of `paper-double` (about [−0.135, −0.055] rad at Imax, Fig. 4)
 /// searched only up to −0.1 rad, or only from −0.1 rad, is cut there.
