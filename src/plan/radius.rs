@@ -37,7 +37,8 @@
 //! model falls (a 24-point grid up to `1.5 k_conic` — widened eightfold, up
 //! to twice, if no ray falls there — then bisection to 1e-7 relative, of
 //! only the rays whose grid bracket can hold one of the three earliest
-//! falls: the others cannot change the result); the sampled radius is the
+//! falls: the others cannot change the result, so the grid is walked level
+//! by level and stops one level after the third fall); the sampled radius is the
 //! smallest. Where a ray falls more
 //! than 0.5 % inside the conic radius, the loop is restarted from the
 //! three earliest falls, and the rays re-checked, up to [`ROUNDS`] times:
@@ -201,11 +202,46 @@ impl Perturbed<'_> {
     /// others cannot be among the three earliest: their fall lies beyond
     /// `prev > U₃`, and three rays fall by `U₃`. So the earliest three (and
     /// the sampled radius) are those of bisecting every ray.
+    ///
+    /// The grid is walked level by level over every ray still standing, and
+    /// the walk stops one level after the third fall: at that point `U₃` is
+    /// known (later falls end later), and a ray still standing has
+    /// `prev ≥` that level, above `U₃`, so it would not be bisected. The
+    /// rays bisected, hence the result, are those of scanning every ray to
+    /// `k_max` (the walk only skips grid points whose verdict is not used).
     fn earliest_falls(&self, c: Choice, dirs: &[[f64; 5]], k_max: f64) -> Vec<(f64, usize)> {
-        let brackets: Vec<Option<(f64, f64)>> = dirs
-            .par_iter()
-            .map(|v| self.fall_bracket(c, v, k_max))
-            .collect();
+        let at = |s: usize| k_max * s as f64 / GRID as f64;
+        let mut brackets: Vec<Option<(f64, f64)>> = vec![None; dirs.len()];
+        let mut standing: Vec<usize> = (0..dirs.len()).collect();
+        let mut fallen = 0;
+        // The level at which the third ray fell, once it has.
+        let mut third: Option<usize> = None;
+        for s in 1..=GRID {
+            if third.is_some_and(|t| s > t + 1) || standing.is_empty() {
+                break;
+            }
+            let k = at(s);
+            let falls: Vec<bool> = standing
+                .par_iter()
+                .map(|&j| !self.sticks_fast(c, &dirs[j].map(|x| k * x)))
+                .collect();
+            let mut still = Vec::with_capacity(standing.len());
+            for (&j, fell) in standing.iter().zip(falls) {
+                if fell {
+                    // `prev` as the scan of one ray had it: 0 before the
+                    // first grid point.
+                    let prev = if s == 1 { 0.0 } else { at(s - 1) };
+                    brackets[j] = Some((prev, k));
+                    fallen += 1;
+                } else {
+                    still.push(j);
+                }
+            }
+            standing = still;
+            if third.is_none() && fallen >= 3 {
+                third = Some(s);
+            }
+        }
         let mut ends: Vec<f64> = brackets.iter().flatten().map(|b| b.1).collect();
         ends.sort_by(f64::total_cmp);
         let u3 = ends.get(2).copied().unwrap_or(f64::INFINITY);
@@ -228,22 +264,6 @@ impl Perturbed<'_> {
     fn sticks_fast(&self, c: Choice, u: &[f64; 5]) -> bool {
         self.apply(c, u)
             .is_some_and(|(td, theta0)| td.balances(theta0))
-    }
-
-    /// The grid bracket `(prev, k]` of the first `k ≤ k_max` at which `c`
-    /// perturbed by `k v` falls: `k` the first of [`GRID`] equally spaced
-    /// points up to `k_max` that falls, `prev` the one before (or 0).
-    fn fall_bracket(&self, c: Choice, v: &[f64; 5], k_max: f64) -> Option<(f64, f64)> {
-        let falls = |k: f64| !self.sticks_fast(c, &v.map(|x| k * x));
-        let mut prev = 0.0;
-        for s in 1..=GRID {
-            let k = k_max * s as f64 / GRID as f64;
-            if falls(k) {
-                return Some((prev, k));
-            }
-            prev = k;
-        }
-        None
     }
 }
 
@@ -379,5 +399,82 @@ fn socp_step(wk: &[f64; 5], g: &[f64; 5], rhs: f64, half_box: f64) -> Result<[f6
             }
         }
         status => Err(format!("clarabel: {status:?}")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plan::{Objective, PlanSettings};
+    use crate::problem::Problem;
+
+    /// The scan `earliest_falls` replaced: each ray on its own, to its first
+    /// fall or `k_max`, then the same `U₃` rule.
+    fn earliest_falls_ray_by_ray(
+        model: &Perturbed,
+        c: Choice,
+        dirs: &[[f64; 5]],
+        k_max: f64,
+    ) -> Vec<(f64, usize)> {
+        let brackets: Vec<Option<(f64, f64)>> = dirs
+            .iter()
+            .map(|v| {
+                let mut prev = 0.0;
+                for s in 1..=GRID {
+                    let k = k_max * s as f64 / GRID as f64;
+                    if !model.sticks_fast(c, &v.map(|x| k * x)) {
+                        return Some((prev, k));
+                    }
+                    prev = k;
+                }
+                None
+            })
+            .collect();
+        let mut ends: Vec<f64> = brackets.iter().flatten().map(|b| b.1).collect();
+        ends.sort_by(f64::total_cmp);
+        let u3 = ends.get(2).copied().unwrap_or(f64::INFINITY);
+        brackets
+            .iter()
+            .enumerate()
+            .filter_map(|(j, b)| {
+                let (prev, k) = (*b)?;
+                (prev <= u3).then(|| {
+                    let v = &dirs[j];
+                    let sticks = |k: f64| model.sticks_fast(c, &v.map(|x| k * x));
+                    (roots::bisect(sticks, prev, k, 1e-7 * k), j)
+                })
+            })
+            .collect()
+    }
+
+    /// docs/model.md §6 ("Sampled rays"): the level-by-level walk bisects
+    /// the same rays to the same `k` as scanning every ray to `k_max`, bit
+    /// for bit, at the paper problems' stick-probability optima and at
+    /// `k_max` from where no ray falls (0.05 standard deviations) to where
+    /// every ray does (12), through the sizes the planner uses (1.5 times
+    /// the conic radius, about 1–3).
+    #[test]
+    fn the_walk_by_levels_bisects_what_the_scan_of_every_ray_does() {
+        let settings = PlanSettings::new(crate::balance::BalanceRule::Capture);
+        let mut compared = 0;
+        for name in ["paper-single", "paper-double"] {
+            let problem = Problem::builtin(name).expect("built in");
+            let model = Perturbed::new(&problem, &settings);
+            let c = model.optimise(Objective::StickProbability, 0)[0];
+            let dirs = model.ray_directions(1);
+            for k_max in [0.05, 0.5, 1.0, 2.0, 3.0, 4.5, 12.0] {
+                let mut walked = model.earliest_falls(c, &dirs, k_max);
+                let mut scanned = earliest_falls_ray_by_ray(&model, c, &dirs, k_max);
+                walked.sort_by_key(|e| e.1);
+                scanned.sort_by_key(|e| e.1);
+                let bits = |v: &[(f64, usize)]| -> Vec<(u64, usize)> {
+                    v.iter().map(|&(k, j)| (k.to_bits(), j)).collect()
+                };
+                assert_eq!(bits(&walked), bits(&scanned), "{name} k_max {k_max}");
+                compared += usize::from(!scanned.is_empty());
+            }
+        }
+        // Some k_max must have rays to bisect, or the check is empty.
+        assert!(compared >= 8, "only {compared} comparisons with a fall");
     }
 }
