@@ -242,6 +242,19 @@ impl Perturbed<'_> {
                 third = Some(s);
             }
         }
+        self.bisect_earliest(c, dirs, &brackets)
+    }
+
+    /// `(k, j)` for the rays `dirs[j]` whose grid bracket `(prev, k]`
+    /// (`brackets[j]`, `None`: no fall found) starts no later than the third
+    /// smallest bracket end `U₃`, each bisected to its first fall (1e-7
+    /// relative).
+    fn bisect_earliest(
+        &self,
+        c: Choice,
+        dirs: &[[f64; 5]],
+        brackets: &[Option<(f64, f64)>],
+    ) -> Vec<(f64, usize)> {
         let mut ends: Vec<f64> = brackets.iter().flatten().map(|b| b.1).collect();
         ends.sort_by(f64::total_cmp);
         let u3 = ends.get(2).copied().unwrap_or(f64::INFINITY);
@@ -409,7 +422,7 @@ mod tests {
     use crate::problem::Problem;
 
     /// The scan `earliest_falls` replaced: each ray on its own, to its first
-    /// fall or `k_max`, then the same `U₃` rule.
+    /// fall or `k_max`, then the same bisection of the earliest.
     fn earliest_falls_ray_by_ray(
         model: &Perturbed,
         c: Choice,
@@ -430,21 +443,7 @@ mod tests {
                 None
             })
             .collect();
-        let mut ends: Vec<f64> = brackets.iter().flatten().map(|b| b.1).collect();
-        ends.sort_by(f64::total_cmp);
-        let u3 = ends.get(2).copied().unwrap_or(f64::INFINITY);
-        brackets
-            .iter()
-            .enumerate()
-            .filter_map(|(j, b)| {
-                let (prev, k) = (*b)?;
-                (prev <= u3).then(|| {
-                    let v = &dirs[j];
-                    let sticks = |k: f64| model.sticks_fast(c, &v.map(|x| k * x));
-                    (roots::bisect(sticks, prev, k, 1e-7 * k), j)
-                })
-            })
-            .collect()
+        model.bisect_earliest(c, dirs, &brackets)
     }
 
     /// docs/model.md §6 ("Sampled rays"): the level-by-level walk bisects
