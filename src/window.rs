@@ -1242,6 +1242,26 @@ impl Tracker {
         }
     }
 
+    /// After the chunk's rate bound rose: recompute every local rate bound,
+    /// and the reaches of the points whose bound changed (a sign's reach
+    /// reads its own bound, a comparison's the larger of its two). The
+    /// others' reaches are what they were, since their values and bounds
+    /// are: the same numbers as [`Tracker::update_all_reaches`].
+    fn update_raised_reaches(&mut self) {
+        let n = self.layout.thetas.len();
+        for j in 0..n {
+            let old = self.local[j];
+            self.set_local(j);
+            if self.local[j] != old {
+                self.reach_sign[j] = self.sign_reach(j);
+                if j > 0 {
+                    self.reach_pair[j - 1] = self.pair_reach(j - 1);
+                }
+                self.reach_pair[j] = self.pair_reach(j);
+            }
+        }
+    }
+
     /// The reach of grid point `j`'s sign certificate, `|M_j| / L_j`.
     fn sign_reach(&self, j: usize) -> f64 {
         let v = self.values[j];
@@ -1284,7 +1304,7 @@ impl Tracker {
         loop {
             if self.rate != rate {
                 rate = self.rate;
-                self.update_all_reaches();
+                self.update_raised_reaches();
             }
             // `dist[j] = |ω0 − ω0'_j|`, with a 0 after the last point (whose
             // comparison on the right has infinite reach).
