@@ -113,12 +113,14 @@ pub use intervals::Intervals;
 
 /// How the `θ0` axis is searched.
 ///
-/// Any values are accepted, and searched as [`WindowSettings::searched`]
-/// says: a range reaching past the model's domain `|θ0| < π/2` (or
-/// infinite) is searched to its edge, where every landing falls (docs/model.md
-/// §4.2, §5.2), so the window is the one asked for; an empty range (`lo ≥ hi`
-/// once clipped) or a NaN bound searches nothing and every window is empty;
-/// the grid has 2 to [`MAX_SCAN_POINTS`] points.
+/// Any values are accepted, and used as [`WindowSettings::searched`] and
+/// [`WindowSettings::edge_tol`] say (docs/model.md §4.2): for a touchdown's
+/// windows a range reaching past the model's domain `|θ0| < π/2` (or
+/// infinite) is searched to the domain's edge, where every landing falls
+/// (§5.2), so no interval is lost (the grid spans the clipped range); an
+/// empty range (`lo ≥ hi` once clipped) or a NaN bound searches nothing and
+/// every window is empty; the grid has 2 to [`MAX_SCAN_POINTS`] points; the
+/// edge tolerance is taken in [1e-15, 1e-6] rad.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WindowSettings {
     /// Lowest `θ0` searched (rad).
@@ -129,7 +131,7 @@ pub struct WindowSettings {
     pub scan_points: usize,
     /// Edge tolerance in `θ0` (rad) of the full scan; the band's
     /// continuation brackets each edge to the larger of this and
-    /// [`BAND_EDGE_TOL_RAD`].
+    /// [`BAND_EDGE_TOL_RAD`]. Used as [`WindowSettings::edge_tol`].
     pub edge_tol_rad: f64,
 }
 
@@ -151,6 +153,27 @@ impl WindowSettings {
         }
         let (lo, hi) = (lo.max(-FRAC_PI_2), hi.min(FRAC_PI_2));
         (lo < hi).then_some((lo, hi))
+    }
+
+    /// The range [`intervals`] searches for an arbitrary margin, whose
+    /// variable need not be a lean: the settings' range as given, `None`
+    /// (nothing searched) when it is empty or a bound is not finite.
+    fn searched_as_given(&self) -> Option<(f64, f64)> {
+        let (lo, hi) = (self.theta0_lo_rad, self.theta0_hi_rad);
+        (lo.is_finite() && hi.is_finite() && lo < hi).then_some((lo, hi))
+    }
+
+    /// The edge tolerance used (rad): `edge_tol_rad` clamped to
+    /// [1e-15, 1e-6] (a NaN is the default's 1e-12). Below 1e-15 rad Brent's
+    /// method has nothing left to halve near the paper's leans; above 1e-6 a
+    /// reported edge would no longer be an edge to the 1e-9 rad the windows
+    /// are checked to, and a tolerance as wide as a window gave intervals
+    /// of zero width.
+    pub fn edge_tol(&self) -> f64 {
+        if self.edge_tol_rad.is_nan() {
+            return WindowSettings::default().edge_tol_rad;
+        }
+        self.edge_tol_rad.clamp(1e-15, 1e-6)
     }
 }
 
@@ -487,13 +510,17 @@ fn full_scan(
         thetas,
         &layout.breaks,
         margins,
-        settings.edge_tol_rad,
+        settings.edge_tol(),
     );
     (scan, evaluations.get())
 }
 
 /// Every interval of `θ0` in the searched range where `margin(θ0) > 0`, by
 /// the full scan, and the number of margin evaluations spent.
+///
+/// The range is the settings' as given, not clipped to the lean's domain
+/// (the variable need not be a lean); an empty range or a bound that is
+/// not finite searches nothing (no interval, no evaluation).
 ///
 /// `margin` must be continuous; an interval is missed only if it lies
 /// between two grid points and the margin has more than one local maximum
@@ -504,22 +531,27 @@ pub fn intervals(margin: impl Fn(f64) -> f64, settings: &WindowSettings) -> (Vec
         evaluations.set(evaluations.get() + 1);
         margin(theta0)
     };
-    let thetas = grid(settings);
-    if thetas.is_empty() {
-        return (Vec::new(), 0);
-    }
+    let thetas = match settings.searched_as_given() {
+        Some((lo, hi)) => linspace(lo, hi, scan_points(settings)),
+        None => return (Vec::new(), 0),
+    };
     let margins: Vec<f64> = thetas.iter().map(|&t| margin(t)).collect();
-    let scan = analyse(&margin, &thetas, &[], margins, settings.edge_tol_rad);
+    let scan = analyse(&margin, &thetas, &[], margins, settings.edge_tol());
     (scan.intervals.into(), evaluations.get())
 }
 
-/// The `θ0` grid of the full scan over [`WindowSettings::searched`]
-/// (empty when nothing is searched).
+/// The `θ0` grid of a touchdown's full scan over
+/// [`WindowSettings::searched`] (empty when nothing is searched).
 fn grid(settings: &WindowSettings) -> Vec<f64> {
     match settings.searched() {
-        Some((lo, hi)) => linspace(lo, hi, settings.scan_points.clamp(2, MAX_SCAN_POINTS)),
+        Some((lo, hi)) => linspace(lo, hi, scan_points(settings)),
         None => Vec::new(),
     }
+}
+
+/// Grid points used: `scan_points` in [2, [`MAX_SCAN_POINTS`]].
+fn scan_points(settings: &WindowSettings) -> usize {
+    settings.scan_points.clamp(2, MAX_SCAN_POINTS)
 }
 
 /// What the full scan decided, kept so that the band's continuation can
@@ -1632,7 +1664,7 @@ impl Tracker {
             }
         }
         // The edges.
-        let tol = BAND_EDGE_TOL_RAD.max(self.settings.edge_tol_rad);
+        let tol = BAND_EDGE_TOL_RAD.max(self.settings.edge_tol());
         let mut previous = f64::NEG_INFINITY;
         for e in &mut self.edges {
             let (predicted, slope) = e.predict(w0);

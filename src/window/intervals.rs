@@ -1,5 +1,5 @@
 //! The intervals of one window, stored without a heap allocation when
-//! there are at most [`INLINE`] of them.
+//! there are at most two of them ([`INLINE`]).
 //!
 //! A band is a thousand windows, nearly all of one or two intervals; as a
 //! `Vec` each window cost an allocation and a free, about 340 instructions
@@ -27,7 +27,7 @@ const UNUSED: Interval = Interval {
 };
 
 /// A window's intervals, in increasing `θ0`: a slice of [`Interval`]s,
-/// inline up to [`INLINE`] of them.
+/// inline up to two of them.
 #[derive(Clone)]
 pub struct Intervals {
     /// How many intervals; the first `len` of `inline` hold them while

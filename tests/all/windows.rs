@@ -466,18 +466,73 @@ fn window_settings_beyond_a_search_are_searched_as_documented() {
             }
         }
     }
-    // A margin positive on (−0.1, 0.1): found whole from an infinite range,
-    // nothing from a reversed one.
-    let (found, _) = intervals(|x| 0.01 - x * x, &with(-inf, inf));
-    assert_eq!(found.len(), 1);
+    // `intervals` takes any margin, whose variable need not be a lean: its
+    // range is not clipped (a margin positive on (1, 3) is found whole on
+    // [0, 4]; the review of 21110ec caught a clipped [1, π/2]), and a range
+    // not finite, reversed or NaN searches nothing.
+    let (found, _) = intervals(|x| 1.0 - (x - 2.0) * (x - 2.0), &with(0.0, 4.0));
+    assert_eq!(found.len(), 1, "{found:?}");
     assert!(
-        (found[0].theta0_min_rad + 0.1).abs() < 1e-9
-            && (found[0].theta0_max_rad - 0.1).abs() < 1e-9
+        (found[0].theta0_min_rad - 1.0).abs() < 1e-9
+            && (found[0].theta0_max_rad - 3.0).abs() < 1e-9
+            && !found[0].is_cut(),
+        "{found:?}"
     );
-    assert_eq!(
-        intervals(|x| 0.01 - x * x, &with(0.5, -0.5)),
-        (Vec::new(), 0)
-    );
+    for (lo, hi) in [(-inf, inf), (0.5, -0.5), (f64::NAN, 1.0)] {
+        assert_eq!(
+            intervals(|x| 0.01 - x * x, &with(lo, hi)),
+            (Vec::new(), 0),
+            "[{lo}, {hi}]"
+        );
+    }
+}
+
+/// `edge_tol_rad` is used clamped to [1e-15, 1e-6] rad, a NaN as the
+/// default 1e-12 (`WindowSettings::edge_tol`, docs/model.md §4.2). Before:
+/// a NaN tolerance gave the interval [NaN, NaN], and an infinite one (or 1)
+/// a zero-width interval [−0.1, −0.1] from which `plan` recommended a
+/// target (the review of 21110ec). Each tolerance finds the default's
+/// interval, in a window and in a band, to 1e-6 rad (the widest tolerance
+/// allowed).
+#[test]
+fn edge_tolerances_beyond_a_search_are_taken_in_range() {
+    let p = paper("paper-double");
+    let d = WindowSettings::default();
+    for rule in [BalanceRule::Capture, BalanceRule::Paper] {
+        let td = Touchdown::from_omega0(&p, rule, 11.0);
+        let reference = window(&td, &d);
+        let band_reference = band(&p, rule, 3, &d);
+        for tol in [
+            f64::NAN,
+            f64::INFINITY,
+            1.0,
+            0.0,
+            -1.0,
+            1e-300,
+            f64::NEG_INFINITY,
+        ] {
+            let s = WindowSettings {
+                edge_tol_rad: tol,
+                ..d
+            };
+            let pairs = std::iter::once((window(&td, &s), reference.clone())).chain(
+                band(&p, rule, 3, &s)
+                    .into_iter()
+                    .zip(band_reference.iter().cloned()),
+            );
+            for (w, r) in pairs {
+                assert_eq!(w.intervals.len(), r.intervals.len(), "{rule:?} tol {tol}");
+                for (a, b) in w.intervals.iter().zip(r.intervals.iter()) {
+                    assert!(
+                        (a.theta0_min_rad - b.theta0_min_rad).abs() <= 1e-6
+                            && (a.theta0_max_rad - b.theta0_max_rad).abs() <= 1e-6
+                            && a.width_rad() > 0.01,
+                        "{rule:?} tol {tol}: {a:?} against {b:?}"
+                    );
+                }
+            }
+        }
+    }
 }
 
 /// The cut flags of the continuation band are the full scan's: the paper
