@@ -791,15 +791,10 @@ fn band_chunk(
     settings: &WindowSettings,
 ) -> Vec<Window> {
     if settings.searched().is_none() {
+        // Nothing to continue: each window is `window`'s empty one.
         return omegas
             .iter()
-            .map(|&w0| {
-                assemble(
-                    &Touchdown::from_omega0(problem, rule, w0),
-                    Intervals::new(),
-                    0,
-                )
-            })
+            .map(|&w0| window(&Touchdown::from_omega0(problem, rule, w0), settings))
             .collect();
     }
     let mut tracker = Tracker::new(settings, rule);

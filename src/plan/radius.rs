@@ -210,17 +210,18 @@ impl Perturbed<'_> {
     /// rays bisected, hence the result, are those of scanning every ray to
     /// `k_max` (the walk only skips grid points whose verdict is not used).
     fn earliest_falls(&self, c: Choice, dirs: &[[f64; 5]], k_max: f64) -> Vec<(f64, usize)> {
-        let at = |s: usize| k_max * s as f64 / GRID as f64;
         let mut brackets: Vec<Option<(f64, f64)>> = vec![None; dirs.len()];
         let mut standing: Vec<usize> = (0..dirs.len()).collect();
         let mut fallen = 0;
         // The level at which the third ray fell, once it has.
         let mut third: Option<usize> = None;
+        // The grid point before this level's, as the scan of one ray had it.
+        let mut prev = 0.0;
         for s in 1..=GRID {
             if third.is_some_and(|t| s > t + 1) || standing.is_empty() {
                 break;
             }
-            let k = at(s);
+            let k = k_max * s as f64 / GRID as f64;
             let falls: Vec<bool> = standing
                 .par_iter()
                 .map(|&j| !self.sticks_fast(c, &dirs[j].map(|x| k * x)))
@@ -228,9 +229,6 @@ impl Perturbed<'_> {
             let mut still = Vec::with_capacity(standing.len());
             for (&j, fell) in standing.iter().zip(falls) {
                 if fell {
-                    // `prev` as the scan of one ray had it: 0 before the
-                    // first grid point.
-                    let prev = if s == 1 { 0.0 } else { at(s - 1) };
                     brackets[j] = Some((prev, k));
                     fallen += 1;
                 } else {
@@ -238,6 +236,7 @@ impl Perturbed<'_> {
                 }
             }
             standing = still;
+            prev = k;
             if third.is_none() && fallen >= 3 {
                 third = Some(s);
             }
