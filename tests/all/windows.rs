@@ -147,24 +147,11 @@ fn band_matches_full_scan(
         let reference = window(&td, settings);
         cont += u64::from(w.evaluations);
         full += u64::from(reference.evaluations);
-        assert_eq!(
-            w.intervals.len(),
-            reference.intervals.len(),
-            "{label} {rule:?} ω0 {}: {:?} vs full scan {:?}",
-            w.omega0_rad_s,
-            w.intervals,
-            reference.intervals
+        let at = format!(
+            "{label} {rule:?} ω0 {}, band against full scan",
+            w.omega0_rad_s
         );
-        for (a, b) in w.intervals.iter().zip(&reference.intervals) {
-            let at = format!("{label} {rule:?} ω0 {}: {a:?} vs {b:?}", w.omega0_rad_s);
-            assert_eq!(
-                (a.cut_below, a.cut_above),
-                (b.cut_below, b.cut_above),
-                "{at}"
-            );
-            assert!((a.theta0_min_rad - b.theta0_min_rad).abs() < 1e-9, "{at}");
-            assert!((a.theta0_max_rad - b.theta0_max_rad).abs() < 1e-9, "{at}");
-        }
+        assert_intervals_within(&w.intervals, &reference.intervals, 1e-9, &at);
     }
     (cont as f64 / n as f64, full as f64 / n as f64)
 }
@@ -412,27 +399,24 @@ fn window_settings_beyond_a_search_are_searched_as_documented() {
         let td = Touchdown::from_omega0(&p, rule, 11.0);
         let reference = window(&td, &d);
         assert_eq!(reference.intervals.len(), 1, "{rule:?}: the paper window");
+        assert!(
+            !reference.intervals[0].is_cut(),
+            "{rule:?}: the paper window"
+        );
         let same = |label: &str, got: &[Interval]| {
-            assert_eq!(
-                got.len(),
-                reference.intervals.len(),
-                "{rule:?} {label}: {got:?}"
+            assert_intervals_within(
+                got,
+                &reference.intervals,
+                1e-9,
+                &format!("{rule:?} {label}"),
             );
-            for (a, b) in got.iter().zip(reference.intervals.iter()) {
-                assert!(
-                    (a.theta0_min_rad - b.theta0_min_rad).abs() < 1e-9
-                        && (a.theta0_max_rad - b.theta0_max_rad).abs() < 1e-9
-                        && !a.is_cut(),
-                    "{rule:?} {label}: {a:?} against {b:?}"
-                );
-            }
         };
+        let band_reference = band(&p, rule, 5, &d);
         for (lo, hi) in [(-inf, inf), (-10.0, 10.0), (-1e300, 1e300), (-inf, 1.5)] {
             let s = with(lo, hi);
             same(&format!("[{lo}, {hi}]"), &window(&td, &s).intervals);
             let b = band(&p, rule, 5, &s);
-            let b_ref = band(&p, rule, 5, &d);
-            for (w, r) in b.iter().zip(&b_ref) {
+            for (w, r) in b.iter().zip(&band_reference) {
                 assert_eq!(
                     w.intervals.len(),
                     r.intervals.len(),
@@ -521,14 +505,10 @@ fn edge_tolerances_beyond_a_search_are_taken_in_range() {
                     .zip(band_reference.iter().cloned()),
             );
             for (w, r) in pairs {
-                assert_eq!(w.intervals.len(), r.intervals.len(), "{rule:?} tol {tol}");
-                for (a, b) in w.intervals.iter().zip(r.intervals.iter()) {
-                    assert!(
-                        (a.theta0_min_rad - b.theta0_min_rad).abs() <= 1e-6
-                            && (a.theta0_max_rad - b.theta0_max_rad).abs() <= 1e-6
-                            && a.width_rad() > 0.01,
-                        "{rule:?} tol {tol}: {a:?} against {b:?}"
-                    );
+                let at = format!("{rule:?} tol {tol}");
+                assert_intervals_within(&w.intervals, &r.intervals, 1e-6, &at);
+                for a in w.intervals.iter() {
+                    assert!(a.width_rad() > 0.01, "{at}: {a:?}");
                 }
             }
         }
@@ -815,6 +795,20 @@ fn balancing(td: &Touchdown, dense: &[f64]) -> Vec<f64> {
         .copied()
         .filter(|&t| td.margin(t, None).margin_j > 0.0)
         .collect()
+}
+
+/// `got` has the intervals of `want`, each end less than `tol` rad away and
+/// with the same cut flags (`at` labels a failure).
+fn assert_intervals_within(got: &[Interval], want: &[Interval], tol: f64, at: &str) {
+    assert_eq!(got.len(), want.len(), "{at}: {got:?} against {want:?}");
+    for (a, b) in got.iter().zip(want) {
+        assert!(
+            (a.theta0_min_rad - b.theta0_min_rad).abs() < tol
+                && (a.theta0_max_rad - b.theta0_max_rad).abs() < tol
+                && (a.cut_below, a.cut_above) == (b.cut_below, b.cut_above),
+            "{at}: {a:?} against {b:?}"
+        );
+    }
 }
 
 /// Agreement with a dense scan of step `step`: every lean of `inside`
