@@ -225,11 +225,11 @@ fn estimate(input: &ImpactInput, frame: &Frame) -> f64 {
     estimate_with(input, frame, quarter_turn_cos(input))
 }
 
-/// `cos(ω0 Δt / 4)`, the one factor of [`estimate`] that does not depend on
+/// `cos(ω0 Δt / 4)`, the one factor of `estimate` that does not depend on
 /// `θ0`: a touchdown computes it once for all its leans
 /// ([`post_impact_state_with`]), the same expression, so the same bits.
 ///
-/// Below half a radian by the series of [`small_turn`] (exact to rounding),
+/// Below half a radian by the series of `small_turn` (exact to rounding),
 /// else directly: it only scales the estimate, the start of the solve.
 pub fn quarter_turn_cos(input: &ImpactInput) -> f64 {
     let turn = input.omega0_rad_s * input.impact_duration_s / 4.0;
@@ -961,7 +961,7 @@ pub fn theta_i(input: &ImpactInput, omega_i_rad_s: f64) -> f64 {
 /// `paper` rule's margin jumps (docs/model.md §3.6, §4.2).
 ///
 /// Eq. 3 at `ωi = 0` is `Icm ω0 + a cos φ + b sin φ = 0`
-/// ([`zero_spin_terms`]: `a = −m r vx0`, `b = m r (g Δt − vy0)`,
+/// (`zero_spin_terms`: `a = −m r vx0`, `b = m r (g Δt − vy0)`,
 /// `φ = θ0 + ω0 Δt/4`), that is `R sin(φ + α) = −Icm ω0` with
 /// `R = hypot(a, b)`, `α = atan2(a, b)`: `φ = asin(−Icm ω0 / R) − α` or
 /// `π − asin(−Icm ω0 / R) − α`, each modulo 2π. A range shorter than 2π

@@ -425,9 +425,9 @@ impl Touchdown {
     /// With the impact root `ωi(θ0)` (eqs. 1–3) and `θi = θ0 + (ω0 + ωi) Δt/2`,
     /// the margin is one slack `s(θi, ωi)` near `θ0` (the smaller one, when
     /// the other stays larger over the reach, and in one branch of each,
-    /// [`BalanceBody::slack_slopes`]), so
+    /// `BalanceBody::slack_slopes`), so
     /// `M' = s_θ θi' + s_ω ωi'`, `ωi' = −f_θ / f_ω`, `θi' = 1 + ωi' Δt/2`.
-    /// The bounds, with `A` and `F2` of [`impact::lean_terms`]
+    /// The bounds, with `A` and `F2` of `impact::lean_terms`
     /// (`|f_θ|, |f_θθ| ≤ A`, `|f_θω| ≤ A Δt/4`, `|f_ωω| ≤ F2`) and `S` a lower
     /// bound of `f_ω` on `ωi ± D`: `|ωi'| ≤ Ω' = A/S`, `|θi'| ≤ Θ' = 1 + Ω' Δt/2`,
     /// `|ωi''| ≤ Ω'' = (A + 2 A Δt/4 Ω' + F2 Ω'²)/S`, and
@@ -604,7 +604,7 @@ impl Touchdown {
     ///
     /// The verdict of a Monte Carlo sample needs only the margin's sign. The
     /// cold solve is offered an answer after each Newton step
-    /// ([`impact::cold_root_or`]), with a bound `d` on the distance from the
+    /// (`impact::cold_root_or`), with a bound `d` on the distance from the
     /// current iterate `ω` to the root the full solve would return. The
     /// margin at `ω` decides when it is farther from 0 than the margin can
     /// move over `[ω − d, ω + d]`: along that segment

@@ -16,7 +16,7 @@
 //! search bounds, flagged `cut_below` / `cut_above`: a cut end is not an
 //! edge).
 //!
-//! # One `ω0`: the full scan ([`window`], [`intervals`])
+//! # One `ω0`: the full scan ([`window`], [`intervals()`])
 //!
 //! `M` is sampled on a uniform grid `t_0 … t_{n−1}` of `θ0`; every sign
 //! change between neighbours is refined to an edge with Brent's method, and
@@ -36,7 +36,7 @@
 //!   evaluation of each grid point, at `ω0'`, together with a bound
 //!   `L_j ≥ |∂M/∂ω0|` at each point: twice the largest rate that point or
 //!   either neighbour has shown in this chunk, and at least a quarter
-//!   ([`LOCAL_RATE_SPAN`]) of `L`, twice the largest any grid point has
+//!   (`LOCAL_RATE_SPAN`) of `L`, twice the largest any grid point has
 //!   shown (docs/model.md §4.5: next to an edge the margin moves far more
 //!   slowly in `ω0` than deep inside or outside the window). A stored `M_j`
 //!   keeps its sign while `|M_j| > L_j |ω0 − ω0'|`, and a comparison
@@ -60,7 +60,7 @@
 //!   margin evaluated there with its tangent along `θ0`
 //!   ([`Touchdown::margin_tangent`]): where the tangent's error bound
 //!   certifies the margin's signs a quarter of the tolerance either side of
-//!   the tangent's root, that root is the edge ([`tangent_edge`]). Otherwise
+//!   the tangent's root, that root is the edge (`tangent_edge`). Otherwise
 //!   it is refined by secant steps starting with the slope `∂M/∂θ0` carried
 //!   from the last `ω0`. Every step lands a quarter of the tolerance beyond its
 //!   estimate, so that two evaluations soon straddle the edge: it is
@@ -88,7 +88,7 @@
 //! breaks the reading of samples above: between two grid points the margin
 //! can rise into a window, fall, and jump back up, the samples rising
 //! steadily. So the full scan also samples either side of each such lean
-//! inside a grid cell ([`Layout`], [`JUMP_SIDE_RAD`]; the leans in closed
+//! inside a grid cell (`Layout`, `JUMP_SIDE_RAD`; the leans in closed
 //! form, [`Touchdown::jump_leans`]) and compares no samples across a jump.
 //! The band evaluates those two samples at every `ω0`, moved to the jump,
 //! and hands the `ω0` to the full scan when a jump changes grid cell
@@ -155,7 +155,7 @@ impl WindowSettings {
         (lo < hi).then_some((lo, hi))
     }
 
-    /// The range [`intervals`] searches for an arbitrary margin, whose
+    /// The range [`intervals()`] searches for an arbitrary margin, whose
     /// variable need not be a lean: the settings' range as given, `None`
     /// (nothing searched) when it is empty or a bound is not finite.
     fn searched_as_given(&self) -> Option<(f64, f64)> {

@@ -54,7 +54,7 @@
 //!
 //! # Sources
 //!
-//! [`de_leva`] (de Leva 1996, from sex, mass and stature) and [`yeadon`]
+//! `de_leva` (de Leva 1996, from sex, mass and stature) and [`yeadon`]
 //! (Yeadon 1990, from a measurement file). Both build the same chain of four
 //! rigid parts.
 

@@ -14,8 +14,8 @@
 //! `(θmax − θmin) / (|α| + |β|)`.
 //!
 //! The edge gradients are central differences with step
-//! [`FD_STEP`] standard deviations, each perturbed edge found by Brent's
-//! method from a bracket grown around the nominal edge ([`edge_near`]).
+//! `FD_STEP` standard deviations, each perturbed edge found by Brent's
+//! method from a bracket grown around the nominal edge (`edge_near`).
 //! Window intervals cut by the `θ0` search bound are not modelled: their
 //! cut end is no edge (issue 7, defect 8).
 

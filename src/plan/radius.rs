@@ -41,7 +41,7 @@
 //! by level and stops one level after the third fall); the sampled radius is the
 //! smallest. Where a ray falls more
 //! than 0.5 % inside the conic radius, the loop is restarted from the
-//! three earliest falls, and the rays re-checked, up to [`ROUNDS`] times:
+//! three earliest falls, and the rays re-checked, up to `ROUNDS` times:
 //! so the two agree unless the design-point loop fails to converge there.
 //!
 //! # Outcomes

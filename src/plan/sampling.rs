@@ -41,10 +41,10 @@
 //! shift `ω0' σ_t u₀` depend on `(Icm, H)` but not on `θ0`, so the
 //! candidates sharing a body configuration are evaluated together, each
 //! sample's body computed once for all their leans
-//! ([`Perturbed::outcomes_leans`]), and the polish keeps the bodies of its
-//! screening samples ([`Configured`]) for every lean it tries there. The
+//! (`Perturbed::outcomes_leans`), and the polish keeps the bodies of its
+//! screening samples (`Configured`) for every lean it tries there. The
 //! arithmetic is the same expressions in the same order as
-//! [`Perturbed::sticks`], so the outcomes are bit for bit those of
+//! `Perturbed::sticks`, so the outcomes are bit for bit those of
 //! evaluating every sample from scratch (tested against brute force, the
 //! public `outcomes_at`). The draws themselves are drawn once per seed and
 //! size and shared ([`Samples::shared`]).

@@ -3,7 +3,7 @@
 //! For each body configuration `(Icm, H)` the linear window model
 //! ([`super::linear`]) gives the best `θ0` and its value in closed form (or
 //! by Brent's method, argmin `BrentOpt`, for the stick probability). Over
-//! the configurations: `Icm` by a [`GRID`]-point grid then `BrentOpt` around
+//! the configurations: `Icm` by a `GRID`-point grid then `BrentOpt` around
 //! the best grid point; `(Icm, H)` when `H` is free by a grid
 //! (`GRID × ⌈GRID/2⌉`) then Nelder–Mead (argmin), whose result is used only
 //! if a fresh evaluation finds it no worse than the grid point (whatever
@@ -15,7 +15,7 @@
 //! standard errors above zero on all samples (McNemar) and only to a lean
 //! inside an uncut window interval, so what is reported is optimal for the
 //! samples it is reported with. Each trial point is first screened on the
-//! first tenth of the samples ([`screen_len`]): it is evaluated on the rest
+//! first tenth of the samples (`screen_len`): it is evaluated on the rest
 //! only if it gains more samples than it loses there. This is a search rule
 //! (a trial that would pass on all samples but not on the screen is not
 //! taken; the search stops where no step passes both), not an

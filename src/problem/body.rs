@@ -191,7 +191,7 @@ pub struct Posture {
 
 impl super::Problem {
     /// The body and shape to draw for a touchdown at `icm_kg_m2` (see
-    /// [`Posture`]); `None` only for a NaN `Icm`.
+    /// `Posture`); `None` only for a NaN `Icm`.
     pub fn posture(&self, icm_kg_m2: f64) -> Option<Posture> {
         if let Some(b) = &self.body {
             let t = self.touchdown_shape(icm_kg_m2)?;
