@@ -10,7 +10,7 @@ fn main() -> ExitCode {
     match cli::run(cli::Cli::parse()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => {
-            eprintln!("landing: error: {:#}", failure.error());
+            cli::to_stderr(&format!("landing: error: {:#}", failure.error()));
             ExitCode::from(failure.code())
         }
     }

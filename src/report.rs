@@ -382,11 +382,26 @@ pub fn write_report(
         })
         .collect::<Result<_, BatchError>>()?;
     let rows = html::summary(&entries);
-    write(&out.join("summary.csv"), &html::summary_csv(&rows))?;
-    write(&out.join("summary.json"), &html::summary_json(&rows))?;
-    write(&out.join("index.html"), &html::index(&rows))?;
+    let [csv, json, index] = REPORT_FILES;
+    write(&out.join(csv), &html::summary_csv(&rows))?;
+    write(&out.join(json), &html::summary_json(&rows))?;
+    write(&out.join(index), &html::index(&rows))?;
     Ok(rows)
 }
+
+/// The files a report writes beside its pages ([`page_names`]), last.
+pub const REPORT_FILES: [&str; 3] = ["summary.csv", "summary.json", "index.html"];
+
+/// Every file a comparison may write ([`write_compare`]): the tables, then
+/// the SVGs of [`crate::compare::svgs`].
+pub const COMPARE_FILES: [&str; 6] = [
+    "compare.csv",
+    "compare.json",
+    "compare-bands.svg",
+    "compare-stick.svg",
+    "compare-postures.svg",
+    "compare-flights.svg",
+];
 
 /// Plan every strategy (one problem each) in parallel, each isolated: a
 /// panic or a non-finite figure is that strategy's error row. In the order
@@ -416,9 +431,10 @@ pub fn compare(problems: &[Problem], settings: Settings<'_>) -> Vec<StrategyResu
 /// `compare.csv`, `compare.json` and the SVGs of
 /// [`crate::compare::svgs`], each whole.
 pub fn write_compare(dir: &Path, results: &[StrategyResult]) -> Result<(), BatchError> {
+    let [csv, json, ..] = COMPARE_FILES;
     let mut files = vec![
-        ("compare.csv".to_string(), strategies::csv(results)),
-        ("compare.json".to_string(), strategies::json(results)),
+        (csv.to_string(), strategies::csv(results)),
+        (json.to_string(), strategies::json(results)),
     ];
     files.extend(strategies::svgs(results).map_err(|e| BatchError::Draw(e.to_string()))?);
     for (name, body) in &files {

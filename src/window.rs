@@ -245,9 +245,13 @@ pub struct Window {
 }
 
 impl Window {
-    /// Total balanceable width (rad).
+    /// Total balanceable width (rad): 0 (not −0, the empty `f64` sum) for
+    /// no window.
     pub fn width_rad(&self) -> f64 {
-        self.intervals.iter().map(Interval::width_rad).sum()
+        self.intervals
+            .iter()
+            .map(Interval::width_rad)
+            .fold(0.0, |a, w| a + w)
     }
 
     /// Time the rotating body spends in balanceable orientations,

@@ -4,12 +4,14 @@
 
 use thiserror::Error;
 
+use crate::fmt::num;
+
 /// Why a body or a shape could not be built.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum BodyError {
     /// A joint angle of a named shape is outside the human range
     /// ([`crate::body::JointRanges`]) or not finite.
-    #[error("shape `{shape}`: {angle} = {value_rad} rad is outside the allowed range [{min_rad}, {max_rad}] rad")]
+    #[error("shape `{shape}`: {angle} = {} rad is outside the allowed range [{}, {}] rad", num(*value_rad), num(*min_rad), num(*max_rad))]
     ShapeOutOfRange {
         /// The shape's name as the caller gave it.
         shape: String,
@@ -23,7 +25,7 @@ pub enum BodyError {
         max_rad: f64,
     },
     /// A body parameter (`mass_kg`, `height_m`) is not finite or out of range.
-    #[error("{key} = {value} is not allowed: expected a finite number in ({min}, {max})")]
+    #[error("{key} = {} is not allowed: expected a finite number in ({}, {})", num(*value), num(*min), num(*max))]
     Parameter {
         /// The parameter's name, unit included.
         key: &'static str,
@@ -97,7 +99,7 @@ pub enum BodyError {
     },
     /// A number outside what the key allows (a measurement must be a finite
     /// positive length, the conversion factor finite and positive).
-    #[error("{file}: `{key}` = {value}: expected {allowed}")]
+    #[error("{file}: `{key}` = {}: expected {allowed}", num(*value))]
     BadValue {
         /// The file label.
         file: String,
@@ -111,7 +113,7 @@ pub enum BodyError {
     /// Measurements that are each valid but do not make a body: a level
     /// length not beyond the previous one, or a stadium the model cannot
     /// correct.
-    #[error("{file}: `{key}` = {value} m: {reason}")]
+    #[error("{file}: `{key}` = {} m: {reason}", num(*value))]
     Geometry {
         /// The file label.
         file: String,

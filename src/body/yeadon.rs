@@ -471,7 +471,8 @@ pub(crate) fn build(
                     pair[1].1,
                     &format!(
                         "must be beyond `{}` ({} m) on its chain",
-                        pair[0].0, pair[0].1
+                        pair[0].0,
+                        crate::fmt::num(pair[0].1)
                     ),
                 ));
             }

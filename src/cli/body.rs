@@ -2,16 +2,17 @@
 //! ankle→CM angle) and segment table, and their stick figures.
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::anyhow;
 use landing::body::summary::{self, BodySummary};
 use landing::body::{figure, Shape};
 use landing::output;
+use landing::problem::BodyModel;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format};
-use super::io::{out_file, Sink};
+use super::io::{out_file_named, to_stdout, Sink};
 
 /// `landing body` flags.
 #[derive(Debug, clap::Args)]
@@ -42,8 +43,24 @@ pub fn run(a: Args) -> Result<(), Failure> {
             )))
         }
     };
+    // The inputs: the problem file and a Yeadon body's measurement file
+    // (named relative to the problem file).
+    let measurements = match problem.body.as_ref().map(|b| &b.model) {
+        Some(BodyModel::Yeadon { measurements, .. }) => Some(
+            Path::new(&a.problem)
+                .parent()
+                .unwrap_or(Path::new(""))
+                .join(measurements)
+                .to_string_lossy()
+                .into_owned(),
+        ),
+        _ => None,
+    };
+    let inputs: Vec<&str> = std::iter::once(a.problem.as_str())
+        .chain(measurements.as_deref())
+        .collect();
     let svg_sink = match &a.svg {
-        Some(p) => Some(out_file(Some(p), &[a.problem.as_str()])?),
+        Some(p) => Some(out_file_named("--svg", Some(p), &inputs)?),
         None => None,
     };
     let text = match format {
@@ -62,8 +79,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
             Sink::File(_) | Sink::Stdout => sink.emit(&svg)?,
         }
     }
-    print!("{text}");
-    Ok(())
+    to_stdout(&text)
 }
 
 fn table(d: &BodySummary) -> String {

@@ -4,7 +4,7 @@
 //! still ranked and written, and the exit status is 1. A problem file that
 //! does not load is bad input: exit 2 before any work, nothing written.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::anyhow;
 
@@ -13,6 +13,7 @@ use landing::report::{self, BatchError};
 
 use super::failure::{runtime, usage, Failure};
 use super::flags::{load, Format, PlannerFlags};
+use super::io::{out_names, to_stdout};
 
 /// `landing compare` flags.
 #[derive(Debug, clap::Args)]
@@ -39,6 +40,9 @@ pub fn run(a: Args) -> Result<(), Failure> {
         .map(|s| load(s))
         .collect::<Result<Vec<_>, _>>()?;
     if let Some(dir) = &a.out {
+        let names = report::COMPARE_FILES.map(String::from);
+        let inputs: Vec<&Path> = a.problems.iter().map(Path::new).collect();
+        out_names(dir, &names, &inputs)?;
         report::out_dir(dir).map_err(failure)?;
     }
     // Planned in parallel, each strategy isolated (landing::report).
@@ -52,7 +56,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
     if let Some(dir) = &a.out {
         report::write_compare(dir, &strategies).map_err(failure)?;
     }
-    print!("{text}");
+    to_stdout(&text)?;
     let failed: Vec<&StrategyResult> = strategies.iter().filter(|s| s.error().is_some()).collect();
     if let Some(first) = failed.first() {
         return Err(runtime(anyhow!(

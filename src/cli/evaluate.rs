@@ -8,6 +8,7 @@ use landing::output;
 
 use super::failure::{runtime, usage, Failure};
 use super::flags::{check_omega0, load, rule_of, Rule};
+use super::io::to_stdout;
 
 /// `landing evaluate` flags.
 #[derive(Debug, clap::Args)]
@@ -48,6 +49,5 @@ pub fn run(a: Args) -> Result<(), Failure> {
             num(omega0)
         ))
     })?;
-    print!("{}", output::json(&e));
-    Ok(())
+    to_stdout(&output::json(&e))
 }

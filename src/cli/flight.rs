@@ -14,7 +14,7 @@ use landing::output;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format};
-use super::io::{out_file, write_file, Sink};
+use super::io::{out_file, to_stdout, write_file, Sink};
 
 /// `landing flight` flags.
 #[derive(Debug, clap::Args)]
@@ -103,8 +103,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
     if let Some(path) = &svg {
         write_file_named("--svg", path, &run.svg())?;
     }
-    print!("{text}");
-    Ok(())
+    to_stdout(&text)
 }
 
 /// [`write_file`], its message naming `flag`.

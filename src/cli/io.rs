@@ -26,7 +26,96 @@ use anyhow::{anyhow, Context};
 use landing::files::is_temp_name;
 use landing::files::{sweep, sweep_for, write_atomic};
 
-use super::failure::{usage, Failure};
+use super::failure::{runtime, usage, Failure};
+
+/// Check the files a folder command will write into `dir` (their `names`)
+/// before any work: none may be a folder (it could not be replaced) or one
+/// of the `inputs` (writing would destroy it, under any name: a hard link
+/// too, [`same_file`]).
+pub fn out_names(dir: &Path, names: &[String], inputs: &[&Path]) -> Result<(), Failure> {
+    for name in names {
+        let path = dir.join(name);
+        let refuse = |what: String| {
+            usage(anyhow!(
+                "flag --out = {}: {} {what}; expected a folder whose output files can be replaced",
+                dir.display(),
+                name
+            ))
+        };
+        if fs::symlink_metadata(&path).is_ok_and(|m| m.is_dir()) {
+            return Err(refuse("is a folder".to_string()));
+        }
+        if let Some(input) = inputs.iter().find(|i| same_file(&path, i)) {
+            return Err(refuse(format!(
+                "is the input file {} (writing the output would destroy it)",
+                input.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Whether `a` and `b` are one existing file, under any names: the same
+/// device and inode on Unix (a hard link too), the same canonical path
+/// elsewhere.
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        match (fs::metadata(a), fs::metadata(b)) {
+            (Ok(x), Ok(y)) => x.dev() == y.dev() && x.ino() == y.ino(),
+            _ => false,
+        }
+    }
+    #[cfg(not(unix))]
+    {
+        match (fs::canonicalize(a), fs::canonicalize(b)) {
+            (Ok(x), Ok(y)) => x == y,
+            _ => false,
+        }
+    }
+}
+
+/// Write a command's text to standard output. A reader that has gone away
+/// (a broken pipe: `landing window … | head -1`) ends the output quietly,
+/// as it asked; any other failure (`> /dev/full`) is an error, exit 1.
+pub fn to_stdout(text: &str) -> Result<(), Failure> {
+    use std::io::Write;
+    let mut out = io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() != io::ErrorKind::BrokenPipe => Err(runtime(
+            anyhow!(e).context("cannot write to standard output"),
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// Write a message to standard error, its control characters escaped but
+/// its line breaks (a file name may hold any: [`one_line`] escapes those
+/// too), ignoring a failure: a message that cannot be shown must not end
+/// the command.
+pub fn to_stderr(message: &str) {
+    use std::io::Write;
+    let _ = writeln!(io::stderr().lock(), "{}", escaped(message, true));
+}
+
+/// `name` with every control character escaped (`\u{1b}`), line breaks
+/// too: for a file name inside a one-line message.
+pub fn one_line(name: &str) -> String {
+    escaped(name, false)
+}
+
+fn escaped(text: &str, keep_line_breaks: bool) -> String {
+    let mut shown = String::with_capacity(text.len());
+    for c in text.chars() {
+        if (keep_line_breaks && c == '\n') || !c.is_control() {
+            shown.push(c);
+        } else {
+            shown.extend(c.escape_unicode());
+        }
+    }
+    shown
+}
 
 /// Where a command with a file `--out` writes.
 #[derive(Debug, PartialEq)]
@@ -41,10 +130,7 @@ impl Sink {
     /// Write the command's whole output.
     pub fn emit(&self, text: &str) -> Result<(), Failure> {
         match self {
-            Sink::Stdout => {
-                print!("{text}");
-                Ok(())
-            }
+            Sink::Stdout => to_stdout(text),
             Sink::File(path) => {
                 sweep_for(path);
                 write_file(path, text)
@@ -57,6 +143,12 @@ impl Sink {
 /// regular file in an existing folder, and not one of `inputs` (problem
 /// paths or built-in names).
 pub fn out_file(out: Option<&Path>, inputs: &[&str]) -> Result<Sink, Failure> {
+    out_file_named("--out", out, inputs)
+}
+
+/// [`out_file`] for the file flag `flag` (`--out`, `--svg`), named in its
+/// messages.
+pub fn out_file_named(flag: &str, out: Option<&Path>, inputs: &[&str]) -> Result<Sink, Failure> {
     let Some(path) = out else {
         return Ok(Sink::Stdout);
     };
@@ -65,7 +157,7 @@ pub fn out_file(out: Option<&Path>, inputs: &[&str]) -> Result<Sink, Failure> {
     }
     let refuse = |what: &str| {
         usage(anyhow!(
-            "flag --out = {}: {what}; expected a regular file (or - for standard output)",
+            "flag {flag} = {}: {what}; expected a regular file (or - for standard output)",
             path.display()
         ))
     };
@@ -78,11 +170,8 @@ pub fn out_file(out: Option<&Path>, inputs: &[&str]) -> Result<Sink, Failure> {
         Ok(m) if m.is_dir() => return Err(refuse("is a folder")),
         Ok(m) if !m.is_file() => return Err(refuse("is a device, FIFO or socket")),
         Ok(_) => {
-            let target = fs::canonicalize(path).ok();
-            for input in inputs {
-                if target.is_some() && fs::canonicalize(input).ok() == target {
-                    return Err(refuse(&format!("is the input file {input}")));
-                }
+            if let Some(input) = inputs.iter().find(|i| same_file(path, Path::new(i))) {
+                return Err(refuse(&format!("is the input file {input}")));
             }
         }
         Err(e) if e.kind() == io::ErrorKind::NotFound => {}
@@ -91,7 +180,7 @@ pub fn out_file(out: Option<&Path>, inputs: &[&str]) -> Result<Sink, Failure> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         if !dir.is_dir() {
             return Err(usage(anyhow!(
-                "flag --out = {}: folder {} does not exist",
+                "flag {flag} = {}: folder {} does not exist",
                 path.display(),
                 dir.display()
             )));

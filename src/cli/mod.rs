@@ -22,6 +22,7 @@ mod window;
 use clap::{Parser, Subcommand};
 
 pub use failure::Failure;
+pub use io::to_stderr;
 
 /// The parsed command line.
 #[derive(Debug, Parser)]

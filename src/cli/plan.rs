@@ -13,7 +13,7 @@ use landing::plan::Plan;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format, PlannerFlags};
-use super::io::{out_file, Sink};
+use super::io::{out_file, out_file_named, same_file, Sink};
 
 /// `landing plan` flags.
 #[derive(Debug, clap::Args)]
@@ -63,7 +63,21 @@ pub fn run(a: Args) -> Result<(), Failure> {
     let inputs: Vec<&str> = specs.iter().map(String::as_str).collect();
     let sink = out_file(a.out.as_deref(), &inputs)?;
     let svg_sink = match &a.svg {
-        Some(p) => Some(out_file(Some(p), &inputs)?),
+        Some(p) => {
+            let svg = out_file_named("--svg", Some(p), &inputs)?;
+            let clash = match (&sink, &svg) {
+                (Sink::File(out), Sink::File(svg)) => out == svg || same_file(out, svg),
+                (Sink::Stdout, Sink::Stdout) => true,
+                _ => false,
+            };
+            if clash {
+                return Err(usage(anyhow!(
+                    "flag --svg = {}: is where --out writes too; expected two different files",
+                    p.display()
+                )));
+            }
+            Some(svg)
+        }
         None => None,
     };
     let format = match a.format {
@@ -139,15 +153,10 @@ pub fn run(a: Args) -> Result<(), Failure> {
                 .first()
                 .and_then(|t| output::flight_posture_svg(p, t, "Recommended touchdown posture")),
         });
-        match svg {
-            Some(svg) => svg_sink.emit(&svg)?,
-            None => {
-                return Err(super::failure::runtime(anyhow!(
-                    "{}: no target, so no touchdown posture to draw for --svg",
-                    problems.first().map_or("", |p| p.source.as_str())
-                )))
-            }
-        }
+        // No target is a result: the picture says so.
+        let name = problems.first().map_or("", |p| p.name.as_str());
+        let svg = svg.unwrap_or_else(|| output::no_posture_svg(name));
+        svg_sink.emit(&svg)?;
     }
     sink.emit(&text)
 }

@@ -9,7 +9,7 @@
 //! the flags, the warnings and the progress display.
 
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::anyhow;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -18,6 +18,7 @@ use landing::report::{self, BatchError, Progress};
 
 use super::failure::{runtime, usage, Failure};
 use super::flags::PlannerFlags;
+use super::io::{one_line, out_names, to_stderr};
 
 /// `landing report` flags.
 #[derive(Debug, clap::Args)]
@@ -48,9 +49,13 @@ pub fn run(a: Args) -> Result<(), Failure> {
     a.planner.check()?;
     let found = report::discover(&a.inputs).map_err(failure)?;
     for skipped in &found.skipped {
-        eprintln!("report: warning: {skipped}");
+        to_stderr(&format!("report: warning: {skipped}"));
     }
     let out = a.out.as_path();
+    let mut names = report::page_names(&found.files);
+    names.extend(report::REPORT_FILES.map(String::from));
+    let inputs: Vec<&Path> = found.files.iter().map(PathBuf::as_path).collect();
+    out_names(out, &names, &inputs)?;
     report::out_dir(out).map_err(failure)?;
 
     let total = found.files.len();
@@ -69,7 +74,12 @@ pub fn run(a: Args) -> Result<(), Failure> {
         Some(b) => b.inc(1),
         None => {
             let status = if p.ok { "ok" } else { "error" };
-            eprintln!("report: [{}/{}] {}: {status}", p.done, p.total, p.input);
+            to_stderr(&format!(
+                "report: [{}/{}] {}: {status}",
+                p.done,
+                p.total,
+                one_line(p.input)
+            ));
         }
     };
     let settings = |p: &landing::Problem| a.planner.settings(p);
@@ -79,11 +89,11 @@ pub fn run(a: Args) -> Result<(), Failure> {
     }
 
     let failed = rows.iter().filter(|r| r.status == "error").count();
-    eprintln!(
+    to_stderr(&format!(
         "report: {} problems, {failed} failed; open {}",
         rows.len(),
         out.join("index.html").display()
-    );
+    ));
     if failed > 0 {
         return Err(runtime(anyhow!(
             "{failed} of {} problems failed: see {}",

@@ -6,7 +6,7 @@ use landing::reproduce::{self, Reproduction};
 use landing::BalanceRule;
 
 use super::failure::{runtime, Failure};
-use super::io::{out_dir, write_file};
+use super::io::{out_dir, to_stderr, write_file};
 
 /// `landing reproduce` flags.
 #[derive(Debug, clap::Args)]
@@ -29,12 +29,12 @@ pub fn run(a: Args) -> Result<(), Failure> {
     }
     let claims = main.claims();
     let held = claims.iter().filter(|c| c.holds).count();
-    eprintln!(
+    to_stderr(&format!(
         "wrote {} files to {}; {held} of {} reproduction claims hold (balance rule {})",
         files.len(),
         a.out.display(),
         claims.len(),
         main.rule.as_str()
-    );
+    ));
     Ok(())
 }

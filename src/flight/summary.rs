@@ -256,7 +256,11 @@ impl FlightRun {
             .map(|t| self.flight.theta0_window(&t, &self.settings))
             .unwrap_or_default();
         let time_in_window_s = touchdown.map(|t| {
-            theta0_window.iter().map(Interval::width_rad).sum::<f64>() / t.omega0_rad_s.abs()
+            let width = theta0_window
+                .iter()
+                .map(Interval::width_rad)
+                .fold(0.0, |a, w| a + w);
+            width / t.omega0_rad_s.abs()
         });
         let verdict = match fl.verdict {
             Verdict::Stuck => "stuck",

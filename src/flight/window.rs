@@ -112,9 +112,12 @@ pub struct OpeningWindow {
 }
 
 impl OpeningWindow {
-    /// Total width (s).
+    /// Total width (s): 0 (not −0, the empty `f64` sum) for no window.
     pub fn width_s(&self) -> f64 {
-        self.intervals.iter().map(|i| i.width_s).sum()
+        self.intervals
+            .iter()
+            .map(|i| i.width_s)
+            .fold(0.0, |a, w| a + w)
     }
 
     /// The widest interval.

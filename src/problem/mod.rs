@@ -236,6 +236,13 @@ pub mod limits {
     /// leaves room and keeps the turn during a 0.04 s impact under 0.8 rad.
     pub const OMEGA0_MAX_RAD_S: f64 = 40.0;
 
+    /// Slowest touchdown rotation `|H| / inertia_max` (rad/s): the paper's
+    /// single somersault touches down straight at 5.3 rad/s; below 1 rad/s
+    /// a landing is no somersault's, and the window's time
+    /// (`width / |ω0|`) and the timing tolerance grow without bound as
+    /// `ω0 → 0` (at `H = 0.001` kg m²/s they would read about 1000 s).
+    pub const OMEGA0_MIN_RAD_S: f64 = 1.0;
+
     /// `dismount.vx0_m_s`, forward CM velocity at touchdown: no landing
     /// travels faster than the fastest run-up (a sprinter, about 10 m/s);
     /// the paper's are 1.2 and 2.4 m/s. Negative is travel backward.

@@ -206,11 +206,12 @@ type NumberOrRange = (f64, Option<[f64; 2]>);
 
 /// `[lo, hi]` of one sign, neither 0, `lo <= hi`, both within `h_max` in
 /// magnitude.
-fn same_sign_range(lo: f64, hi: f64, h_max: f64) -> bool {
+fn same_sign_range(lo: f64, hi: f64, h_min: f64, h_max: f64) -> bool {
     lo <= hi
         && lo != 0.0
         && hi != 0.0
         && lo.signum() == hi.signum()
+        && lo.abs().min(hi.abs()) >= h_min
         && lo.abs().max(hi.abs()) <= h_max
 }
 
@@ -597,26 +598,30 @@ impl Reader<'_> {
     fn dismount(&self, t: &Table, g: &Gymnast, gravity: f64) -> Result<Dismount, ProblemError> {
         self.only(t, "dismount.", DISMOUNT_KEYS)?;
         let s = "dismount";
-        // ω0 = H / Icm is largest at inertia_min.
+        // ω0 = H / Icm is largest at inertia_min, smallest at inertia_max.
         let imin = g.inertia_min_kg_m2;
         let h_max = limits::OMEGA0_MAX_RAD_S * imin;
+        let h_min = limits::OMEGA0_MIN_RAD_S * g.inertia_max_kg_m2;
         let h = self.angular_momentum(
             t,
             "dismount",
             "angular_momentum_kg_m2_s",
-            h_max,
-            "inertia_min_kg_m2",
+            [h_min, h_max],
+            ["inertia_max_kg_m2", "inertia_min_kg_m2"],
         )?;
         let range_key = "dismount.angular_momentum_range_kg_m2_s";
         let range = self.pair(
             t,
             range_key,
             "angular_momentum_range_kg_m2_s",
-            |lo, hi| same_sign_range(lo, hi, h_max),
+            |lo, hi| same_sign_range(lo, hi, h_min, h_max),
             &format!(
-                "[lo, hi] in kg m²/s of one sign (positive backward, negative forward), non-zero, lo <= hi, \
-                 |lo|, |hi| <= {} (|H| / inertia_min_kg_m2 at most {} rad/s)",
-                num(h_max),
+                "[lo, hi] in kg m²/s of one sign (positive backward, negative forward), lo <= hi, \
+                 |lo|, |hi| in [{}, {}] (|H| / inertia_max_kg_m2 at least {} rad/s, |H| / inertia_min_kg_m2 \
+                 at most {} rad/s)",
+                num(super::round6(h_min)),
+                num(super::round6(h_max)),
+                num(limits::OMEGA0_MIN_RAD_S),
                 num(limits::OMEGA0_MAX_RAD_S)
             ),
         )?;
@@ -694,29 +699,32 @@ impl Reader<'_> {
         })
     }
 
-    /// A non-zero angular momentum (positive backward, negative forward)
-    /// with `|H| <= h_max` (`h_max` = [`limits::OMEGA0_MAX_RAD_S`] × the
-    /// smallest inertia, named `imin_name`).
+    /// An angular momentum (positive backward, negative forward) with
+    /// `|H|` in `[h_min, h_max]`: [`limits::OMEGA0_MIN_RAD_S`] × the largest
+    /// inertia and [`limits::OMEGA0_MAX_RAD_S`] × the smallest, named
+    /// `names` (largest first).
     fn angular_momentum(
         &self,
         t: &Table,
         section: &str,
         key: &str,
-        h_max: f64,
-        imin_name: &str,
+        [h_min, h_max]: [f64; 2],
+        [imax_name, imin_name]: [&str; 2],
     ) -> Result<Option<f64>, ProblemError> {
         let dotted = format!("{section}.{key}");
         let allowed = format!(
-            "a non-zero angular momentum (positive backward, negative a forward somersault) with \
-             |H| / {imin_name} at most {} rad/s, that is |H| in (0, {}] kg m²/s",
+            "a non-zero angular momentum (positive backward, negative a forward somersault) with |H| / {imax_name} \
+             at least {} rad/s and |H| / {imin_name} at most {} rad/s, that is |H| in [{}, {}] kg m²/s",
+            num(limits::OMEGA0_MIN_RAD_S),
             num(limits::OMEGA0_MAX_RAD_S),
+            num(super::round6(h_min)),
             num(super::round6(h_max))
         );
         let Some(v) = t.get(key) else {
             return Ok(None);
         };
         let x = as_f64(v).ok_or_else(|| self.invalid(&dotted, show(v), &allowed))?;
-        if !x.is_finite() || x == 0.0 || x.abs() > h_max {
+        if !(x.abs() >= h_min && x.abs() <= h_max) || x == 0.0 {
             return Err(self.invalid(&dotted, num(x), &allowed));
         }
         Ok(Some(x))
@@ -1568,6 +1576,13 @@ impl Reader<'_> {
             Some(Value::Integer(n)) if (1..=i64::from(limits::SOMERSAULTS_MAX)).contains(n) => {
                 *n as u32
             }
+            Some(v @ Value::Float(_)) => {
+                return Err(self.invalid(
+                    "takeoff.somersaults",
+                    show(v),
+                    &format!("{turns_rule}, written as an integer (1, not 1.0)"),
+                ))
+            }
             Some(v) => return Err(self.invalid("takeoff.somersaults", show(v), &turns_rule)),
             None => return Err(self.missing("takeoff.somersaults", &turns_rule)),
         };
@@ -1578,12 +1593,22 @@ impl Reader<'_> {
             .map(|s| body.body.evaluate(s).icm_kg_m2)
             .fold(gymnast.inertia_min_kg_m2, f64::min);
         let h_max = limits::OMEGA0_MAX_RAD_S * tightest;
+        // And at least OMEGA0_MIN at the loosest.
+        let loosest = [s_takeoff, s_flight]
+            .iter()
+            .chain(landing_shapes.iter())
+            .map(|s| body.body.evaluate(s).icm_kg_m2)
+            .fold(gymnast.inertia_max_kg_m2, f64::max);
+        let h_min = limits::OMEGA0_MIN_RAD_S * loosest;
         let h_key = "angular_momentum_kg_m2_s";
         let h_rule = format!(
             "a non-zero angular momentum (positive backward, negative a forward somersault), or [lo, hi] of one \
-             sign with lo <= hi, |H| at most {} kg m²/s ({} rad/s at the tightest Icm of the flight's and the \
-             touchdown line's shapes, {} kg m²)",
+             sign with lo <= hi, |H| in [{}, {}] kg m²/s ({} rad/s at the loosest Icm of the flight's and the \
+             touchdown line's shapes, {} kg m², to {} rad/s at the tightest, {} kg m²)",
+            num(super::round6(h_min)),
             num(super::round6(h_max)),
+            num(limits::OMEGA0_MIN_RAD_S),
+            num(super::round6(loosest)),
             num(limits::OMEGA0_MAX_RAD_S),
             num(super::round6(tightest))
         );
@@ -1598,7 +1623,7 @@ impl Reader<'_> {
                 match p {
                     Some(p)
                         if p.iter().all(|x| x.is_finite())
-                            && same_sign_range(p[0], p[1], h_max) =>
+                            && same_sign_range(p[0], p[1], h_min, h_max) =>
                     {
                         (0.5 * (p[0] + p[1]), Some([p[0], p[1]]))
                     }
@@ -1613,7 +1638,13 @@ impl Reader<'_> {
             }
             Some(_) => {
                 let h = self
-                    .angular_momentum(takeoff, to, h_key, h_max, "Icm of the tightest shape")?
+                    .angular_momentum(
+                        takeoff,
+                        to,
+                        h_key,
+                        [h_min, h_max],
+                        ["Icm of the loosest shape", "Icm of the tightest shape"],
+                    )?
                     .unwrap_or(f64::NAN);
                 (h, None)
             }

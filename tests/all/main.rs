@@ -15,5 +15,6 @@ mod plan;
 mod plan_hardening;
 mod problem;
 mod reproduction;
+mod sweep;
 mod techniques;
 mod windows;

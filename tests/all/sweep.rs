@@ -1,0 +1,318 @@
+//! Issue 7, §1, the second hostile sweep (2026-12-17, about 450 cases over
+//! every command): each defect it found, with the behaviour it must have
+//! now. Each test fails on 1b40271, the commit before the fixes.
+
+use std::fs;
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+use crate::common::{landing, stderr_with, stdout_ok};
+
+const DOUBLE: &str = include_str!("../../problems/paper-double.toml");
+
+/// The binary, for runs whose standard streams are not assert_cmd's pipes.
+fn binary() -> Command {
+    Command::new(assert_cmd::cargo::cargo_bin("landing"))
+}
+
+/// Output that cannot be written is an error (exit 1), not a panic (101).
+#[test]
+fn a_full_standard_output_is_an_error_not_a_panic() {
+    for args in [
+        &["plan", "paper-single", "--samples", "200"][..],
+        &["window", "paper-single", "--omega-steps", "3"][..],
+        &[
+            "evaluate",
+            "paper-double",
+            "--theta0",
+            "0",
+            "--omega0",
+            "10",
+        ][..],
+    ] {
+        let full = fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .expect("/dev/full");
+        let out = binary()
+            .args(args)
+            .stdout(full)
+            .stderr(Stdio::piped())
+            .output()
+            .expect("run");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+        assert!(
+            err.contains("cannot write to standard output"),
+            "{args:?}: {err}"
+        );
+    }
+}
+
+/// A reader that stops reading (`| head -1`) ends the output quietly.
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    let mut child = binary()
+        .args([
+            "window",
+            "paper-double",
+            "--omega-steps",
+            "20000",
+            "--format",
+            "csv",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let stdout = child.stdout.take().expect("stdout");
+    let mut first = String::new();
+    BufReader::new(stdout)
+        .read_line(&mut first)
+        .expect("one line");
+    // The reader is dropped here: the rest of the output meets a closed pipe.
+    let out = child.wait_with_output().expect("wait");
+    assert!(first.starts_with("omega0_rad_s,"), "{first}");
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// A message that cannot be shown does not end the command in a panic.
+#[test]
+fn a_full_standard_error_does_not_panic() {
+    let full = fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full");
+    let status = binary()
+        .args(["window", "no-such-problem-file.toml"])
+        .stderr(full)
+        .status()
+        .expect("run");
+    assert_eq!(status.code(), Some(2));
+}
+
+/// Control characters in a file name reach the terminal escaped.
+#[test]
+fn control_characters_in_names_are_escaped_on_standard_error() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("bad\u{1b}[1m\u{7}.toml");
+    fs::write(&path, "x = 1\n").expect("write");
+    let err = stderr_with(landing().arg("window").arg(&path), 2);
+    assert!(!err.contains('\u{1b}') && !err.contains('\u{7}'), "{err:?}");
+    assert!(err.contains("bad\\u{1b}[1m\\u{7}.toml"), "{err}");
+}
+
+/// `|H|` has a floor, 1 rad/s at the loosest inertia (docs/model.md §7):
+/// below it the time in the window reads in centuries.
+#[test]
+fn an_angular_momentum_below_the_slowest_somersault_is_refused() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    for (key, text) in [
+        (
+            "dismount.angular_momentum_kg_m2_s",
+            DOUBLE.replace(
+                "angular_momentum_kg_m2_s = 123.67",
+                "angular_momentum_kg_m2_s = 1e-300",
+            ),
+        ),
+        (
+            "dismount.angular_momentum_range_kg_m2_s",
+            DOUBLE.replace(
+                "angular_momentum_kg_m2_s = 123.67",
+                "angular_momentum_range_kg_m2_s = [1e-9, 265.2]",
+            ),
+        ),
+    ] {
+        let path = dir.path().join("slow.toml");
+        fs::write(&path, text).expect("write");
+        let err = stderr_with(landing().args(["plan", "--samples", "100"]).arg(&path), 2);
+        // 13.05 = 1 rad/s × inertia_max of the paper's gymnast (Table 1).
+        assert!(err.contains(key) && err.contains("[13.05, 265.2]"), "{err}");
+    }
+}
+
+/// `compare` and `report` refuse to write over an input in their folder,
+/// and over a folder standing where an output goes; before any work, so
+/// nothing is written.
+#[test]
+fn folder_commands_never_write_over_an_input_or_a_folder() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = dir.path().join("out");
+    fs::create_dir(&out).expect("mkdir");
+    for (command, name) in [("compare", "compare.json"), ("report", "index.html")] {
+        let input = out.join(name);
+        fs::write(&input, DOUBLE).expect("write");
+        let err = stderr_with(
+            landing()
+                .args([command, "--samples", "100", "--out"])
+                .arg(&out)
+                .arg(&input),
+            2,
+        );
+        assert!(err.contains("is the input file"), "{command}: {err}");
+        assert_eq!(fs::read_to_string(&input).expect("read"), DOUBLE);
+        fs::remove_file(&input).expect("rm");
+    }
+    let blocked = dir.path().join("blocked");
+    fs::create_dir_all(blocked.join("compare.csv")).expect("mkdir");
+    let err = stderr_with(
+        landing()
+            .args(["compare", "paper-single", "--samples", "100", "--out"])
+            .arg(&blocked),
+        2,
+    );
+    assert!(err.contains("compare.csv is a folder"), "{err}");
+    assert_eq!(fs::read_dir(&blocked).expect("ls").count(), 1);
+}
+
+/// A hard link to the input is the input.
+#[test]
+fn out_as_a_hard_link_of_the_input_is_refused() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let input = dir.path().join("in.toml");
+    let link = dir.path().join("link.toml");
+    fs::write(&input, DOUBLE).expect("write");
+    fs::hard_link(&input, &link).expect("ln");
+    let err = stderr_with(
+        landing()
+            .args(["window", "--omega-steps", "3"])
+            .arg(&link)
+            .arg("--out")
+            .arg(&input),
+        2,
+    );
+    assert!(err.contains("is the input file"), "{err}");
+    assert_eq!(fs::read_to_string(&input).expect("read"), DOUBLE);
+}
+
+/// `plan --svg`: its messages name `--svg`, it may not be `--out`'s file,
+/// and a plan with no target draws a picture that says so (exit 0: no
+/// target is a result).
+#[test]
+fn plan_svg_is_its_own_file_and_no_target_is_drawn_as_such() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let err = stderr_with(
+        landing()
+            .args(["plan", "paper-single", "--samples", "100", "--svg"])
+            .arg(dir.path()),
+        2,
+    );
+    assert!(
+        err.contains("flag --svg") && err.contains("is a folder"),
+        "{err}"
+    );
+    let same = dir.path().join("p.json");
+    let err = stderr_with(
+        landing()
+            .args(["plan", "paper-single", "--samples", "100", "--out"])
+            .arg(&same)
+            .arg("--svg")
+            .arg(&same),
+        2,
+    );
+    assert!(err.contains("expected two different files"), "{err}");
+    assert!(!same.exists());
+    // The no-landing problem of `plan_without_a_landing_says_no_target_and_exits_0`.
+    let problem = dir.path().join("backward.toml");
+    fs::write(
+        &problem,
+        DOUBLE
+            .replace("vx0_m_s = 2.44", "vx0_m_s = -5.0")
+            .replace("vy0_m_s = -6.51", "vy0_m_s = -1.0")
+            .replace(
+                "angular_momentum_kg_m2_s = 123.67",
+                "angular_momentum_kg_m2_s = 260.0",
+            ),
+    )
+    .expect("write");
+    let svg = dir.path().join("posture.svg");
+    let out = stdout_ok(
+        landing()
+            .args(["plan", "--samples", "200"])
+            .arg(&problem)
+            .arg("--svg")
+            .arg(&svg),
+    );
+    assert!(String::from_utf8_lossy(&out).contains("no target"));
+    let drawn = fs::read_to_string(&svg).expect("svg written");
+    assert!(
+        drawn.starts_with("<svg") && drawn.contains("no target"),
+        "{drawn}"
+    );
+}
+
+/// A window that is empty has width 0, not −0.
+#[test]
+fn an_empty_window_has_width_zero_not_minus_zero() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let problem = dir.path().join("backward.toml");
+    fs::write(
+        &problem,
+        DOUBLE
+            .replace("vx0_m_s = 2.44", "vx0_m_s = -5.0")
+            .replace("vy0_m_s = -6.51", "vy0_m_s = -1.0")
+            .replace(
+                "angular_momentum_kg_m2_s = 123.67",
+                "angular_momentum_kg_m2_s = 260.0",
+            ),
+    )
+    .expect("write");
+    let out = stdout_ok(
+        landing()
+            .args(["window", "--omega-steps", "5", "--format", "json"])
+            .arg(&problem),
+    );
+    let text = String::from_utf8_lossy(&out);
+    assert!(text.contains("\"width_rad\": 0.0"), "{text}");
+    assert!(!text.contains("-0.0"), "{text}");
+}
+
+/// Numbers in a Yeadon measurement file's messages are in short form.
+#[test]
+fn yeadon_messages_print_numbers_short() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let bodies = Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/bodies");
+    let problem = fs::read_to_string(bodies.join("yeadon-gymnast-f160.toml")).expect("read");
+    let measured = fs::read_to_string(bodies.join("gymnast-f160.txt")).expect("read");
+    assert!(measured.contains("Ls1L: 12.0"));
+    fs::write(dir.path().join("yeadon-gymnast-f160.toml"), problem).expect("write");
+    fs::write(
+        dir.path().join("gymnast-f160.txt"),
+        measured.replace("Ls1L: 12.0", "Ls1L: 1e308"),
+    )
+    .expect("write");
+    let err = stderr_with(
+        landing()
+            .arg("body")
+            .arg(dir.path().join("yeadon-gymnast-f160.toml")),
+        2,
+    );
+    assert!(err.contains("Ls1L"), "{err}");
+    assert!(!err.contains("0000000000"), "{err}");
+}
+
+/// `somersaults = 1.0` is refused for being a float, and the message says so.
+#[test]
+fn a_float_count_of_somersaults_is_named_as_such() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let flights = Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/flight");
+    let text = fs::read_to_string(flights.join("beam-back-tuck.toml")).expect("read");
+    assert!(text.contains("somersaults = 1\n"));
+    let path = dir.path().join("float.toml");
+    fs::write(
+        &path,
+        text.replace("somersaults = 1\n", "somersaults = 1.0\n"),
+    )
+    .expect("write");
+    let err = stderr_with(landing().arg("flight").arg(&path), 2);
+    assert!(
+        err.contains("takeoff.somersaults") && err.contains("written as an integer (1, not 1.0)"),
+        "{err}"
+    );
+}
