@@ -273,10 +273,16 @@ fn walk(
     Ok(())
 }
 
+/// The longest stem of a page name (characters, all ASCII): with its
+/// number, `.html` and the temporary twin's `.NAME.landing-tmp` it stays far
+/// inside a file system's 255 bytes, whatever the input file's name.
+const PAGE_STEM_MAX: usize = 100;
+
 /// A page file name per input: its stem with anything but ASCII letters,
-/// digits, `-` and `_` replaced by `_`, prefixed with `problem-` when empty
-/// or `index` or `summary` (the report's own files), and made unique in
-/// input order (`NAME-2.html`, `NAME-3.html`…).
+/// digits, `-` and `_` replaced by `_`, cut to [`PAGE_STEM_MAX`]
+/// characters, prefixed with `problem-` when empty or `index` or `summary`
+/// (the report's own files), and made unique in input order
+/// (`NAME-2.html`, `NAME-3.html`…).
 pub fn page_names(files: &[PathBuf]) -> Vec<String> {
     let mut used = BTreeSet::new();
     files
@@ -294,6 +300,7 @@ pub fn page_names(files: &[PathBuf]) -> Vec<String> {
                         '_'
                     }
                 })
+                .take(PAGE_STEM_MAX)
                 .collect();
             let stem = if stem.is_empty() || stem == "index" || stem == "summary" {
                 format!("problem-{stem}")

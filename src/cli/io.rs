@@ -139,6 +139,9 @@ impl Sink {
     }
 }
 
+/// The longest file name most file systems take (bytes).
+const NAME_MAX_BYTES: usize = 255;
+
 /// What a file `--out` names, checked before any work: missing or a
 /// regular file in an existing folder, and not one of `inputs` (problem
 /// paths or built-in names).
@@ -176,6 +179,17 @@ pub fn out_file_named(flag: &str, out: Option<&Path>, inputs: &[&str]) -> Result
         }
         Err(e) if e.kind() == io::ErrorKind::NotFound => {}
         Err(e) => return Err(refuse(&format!("cannot be examined: {e}"))),
+    }
+    // The temporary twin `.NAME.landing-tmp` must fit a file name's 255
+    // bytes too: checked now, not after the work.
+    let name_len = path.file_name().map_or(0, |n| n.as_encoded_bytes().len());
+    let longest = NAME_MAX_BYTES - 1 - landing::files::TMP_SUFFIX.len();
+    if name_len > longest {
+        return Err(refuse(&format!(
+            "its file name is {name_len} bytes long, and with its temporary twin's \".\" and \"{}\" it \
+             would pass a file system's {NAME_MAX_BYTES}: at most {longest} bytes",
+            landing::files::TMP_SUFFIX
+        )));
     }
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         if !dir.is_dir() {

@@ -316,3 +316,36 @@ fn a_float_count_of_somersaults_is_named_as_such() {
         "{err}"
     );
 }
+
+/// Long file names: a report page's name is cut so that it (and its
+/// temporary twin) can be written, and a file `--out` whose temporary twin
+/// would not fit is refused before any work.
+#[test]
+fn long_file_names_are_cut_or_refused_up_front() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let inputs = dir.path().join("in");
+    fs::create_dir(&inputs).expect("mkdir");
+    // 250 + ".toml": a legal name, near the 255-byte limit.
+    let long = "b".repeat(250);
+    fs::write(inputs.join(format!("{long}.toml")), DOUBLE).expect("write");
+    let out = dir.path().join("out");
+    landing()
+        .args(["report", "--samples", "200", "--out"])
+        .arg(&out)
+        .arg(&inputs)
+        .assert()
+        .code(0);
+    let page = format!("{}.html", "b".repeat(100));
+    assert!(out.join(&page).is_file(), "no {page}");
+    assert!(out.join("index.html").is_file());
+
+    let file = dir.path().join(format!("{}.csv", "a".repeat(245)));
+    let err = stderr_with(
+        landing()
+            .args(["window", "paper-single", "--omega-steps", "3", "--out"])
+            .arg(&file),
+        2,
+    );
+    assert!(err.contains("at most 242 bytes"), "{err}");
+    assert!(!file.exists());
+}
