@@ -585,6 +585,16 @@ pub fn table(strategies: &[StrategyResult]) -> String {
     s
 }
 
+/// The SVGs [`svgs`] may write, by name: the bands, the stick curves, the
+/// postures (when a strategy has one) and the flight strips (when one has a
+/// flight).
+pub const SVG_FILES: [&str; 4] = [
+    "compare-bands.svg",
+    "compare-stick.svg",
+    "compare-postures.svg",
+    "compare-flights.svg",
+];
+
 /// The comparison's SVGs: `(file name, SVG)`: bands, stick curves and
 /// `compare-postures.svg`, each strategy's recommended touchdown posture
 /// side by side (when any has a target). A failed strategy keeps its
@@ -632,24 +642,18 @@ pub fn svgs(strategies: &[StrategyResult]) -> Result<Vec<(String, String)>, Plot
         .filter_map(|(_, _, p)| p.posture.clone())
         .collect();
     let mut out = vec![
-        ("compare-bands.svg".to_string(), bands),
-        ("compare-stick.svg".to_string(), stick),
+        (SVG_FILES[0].to_string(), bands),
+        (SVG_FILES[1].to_string(), stick),
     ];
     if !postures.is_empty() {
-        out.push((
-            "compare-postures.svg".to_string(),
-            crate::output::svg_row(&postures),
-        ));
+        out.push((SVG_FILES[2].to_string(), crate::output::svg_row(&postures)));
     }
     let strips: Vec<String> = planned
         .iter()
         .filter_map(|(_, _, p)| p.strip.clone())
         .collect();
     if !strips.is_empty() {
-        out.push((
-            "compare-flights.svg".to_string(),
-            crate::output::svg_column(&strips),
-        ));
+        out.push((SVG_FILES[3].to_string(), crate::output::svg_column(&strips)));
     }
     Ok(out)
 }

@@ -92,16 +92,15 @@ pub fn windows_csv_with_shapes(problem: &crate::Problem, windows: &[Window]) -> 
     out
 }
 
-/// The `--svg` picture of a plan with no target: a line saying that
-/// problem `name` has no balanceable landing, so no posture to draw (no
-/// target is a result, not an error).
-pub fn no_posture_svg(name: &str) -> String {
+/// The `--svg` picture of a plan with no posture to draw: problem `name`
+/// and `why` on one line (no target is a result, not an error).
+pub fn no_posture_svg(name: &str, why: &str) -> String {
     format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"80\" viewBox=\"0 0 640 80\">\n\
          <rect width=\"640\" height=\"80\" fill=\"white\"/>\n\
-         <text x=\"16\" y=\"45\" font-family=\"sans-serif\" font-size=\"16\">{}: no target \
-         (no balanceable landing), so no touchdown posture to draw</text>\n</svg>\n",
-        crate::html::escape(name)
+         <text x=\"16\" y=\"45\" font-family=\"sans-serif\" font-size=\"16\">{}: {}</text>\n</svg>\n",
+        crate::html::escape(name),
+        crate::html::escape(why)
     )
 }
 

@@ -279,7 +279,7 @@ fn walk(
 const PAGE_STEM_MAX: usize = 100;
 
 /// A page file name per input: its stem with anything but ASCII letters,
-/// digits, `-` and `_` replaced by `_`, cut to [`PAGE_STEM_MAX`]
+/// digits, `-` and `_` replaced by `_`, cut to `PAGE_STEM_MAX`
 /// characters, prefixed with `problem-` when empty or `index` or `summary`
 /// (the report's own files), and made unique in input order
 /// (`NAME-2.html`, `NAME-3.html`…).
@@ -404,10 +404,10 @@ pub const REPORT_FILES: [&str; 3] = ["summary.csv", "summary.json", "index.html"
 pub const COMPARE_FILES: [&str; 6] = [
     "compare.csv",
     "compare.json",
-    "compare-bands.svg",
-    "compare-stick.svg",
-    "compare-postures.svg",
-    "compare-flights.svg",
+    strategies::SVG_FILES[0],
+    strategies::SVG_FILES[1],
+    strategies::SVG_FILES[2],
+    strategies::SVG_FILES[3],
 ];
 
 /// Plan every strategy (one problem each) in parallel, each isolated: a

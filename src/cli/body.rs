@@ -2,17 +2,16 @@
 //! ankle→CM angle) and segment table, and their stick figures.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::anyhow;
 use landing::body::summary::{self, BodySummary};
 use landing::body::{figure, Shape};
 use landing::output;
-use landing::problem::BodyModel;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format};
-use super::io::{out_file_named, to_stdout, Sink};
+use super::io::{input_files, out_file_named, to_stdout, Sink};
 
 /// `landing body` flags.
 #[derive(Debug, clap::Args)]
@@ -43,22 +42,8 @@ pub fn run(a: Args) -> Result<(), Failure> {
             )))
         }
     };
-    // The inputs: the problem file and a Yeadon body's measurement file
-    // (named relative to the problem file).
-    let measurements = match problem.body.as_ref().map(|b| &b.model) {
-        Some(BodyModel::Yeadon { measurements, .. }) => Some(
-            Path::new(&a.problem)
-                .parent()
-                .unwrap_or(Path::new(""))
-                .join(measurements)
-                .to_string_lossy()
-                .into_owned(),
-        ),
-        _ => None,
-    };
-    let inputs: Vec<&str> = std::iter::once(a.problem.as_str())
-        .chain(measurements.as_deref())
-        .collect();
+    let files = input_files(&a.problem, &problem);
+    let inputs: Vec<&str> = files.iter().map(String::as_str).collect();
     let svg_sink = match &a.svg {
         Some(p) => Some(out_file_named("--svg", Some(p), &inputs)?),
         None => None,
@@ -76,7 +61,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
             .collect();
         let svg = figure::shapes_svg(&pb.body, &shapes);
         match sink {
-            Sink::File(_) | Sink::Stdout => sink.emit(&svg)?,
+            Sink::File(_) | Sink::Stdout => sink.emit_named("--svg", &svg)?,
         }
     }
     to_stdout(&text)

@@ -13,7 +13,7 @@ use landing::report::{self, BatchError};
 
 use super::failure::{runtime, usage, Failure};
 use super::flags::{load, Format, PlannerFlags};
-use super::io::{out_names, to_stdout};
+use super::io::{input_files, out_names, to_stdout};
 
 /// `landing compare` flags.
 #[derive(Debug, clap::Args)]
@@ -41,7 +41,13 @@ pub fn run(a: Args) -> Result<(), Failure> {
         .collect::<Result<Vec<_>, _>>()?;
     if let Some(dir) = &a.out {
         let names = report::COMPARE_FILES.map(String::from);
-        let inputs: Vec<&Path> = a.problems.iter().map(Path::new).collect();
+        let files: Vec<String> = a
+            .problems
+            .iter()
+            .zip(&problems)
+            .flat_map(|(s, p)| input_files(s, p))
+            .collect();
+        let inputs: Vec<&Path> = files.iter().map(Path::new).collect();
         out_names(dir, &names, &inputs)?;
         report::out_dir(dir).map_err(failure)?;
     }

@@ -14,7 +14,7 @@ use landing::output;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format};
-use super::io::{out_file, to_stdout, write_file, Sink};
+use super::io::{input_files, out_file_named, same_target, to_stdout, write_file_named, Sink};
 
 /// `landing flight` flags.
 #[derive(Debug, clap::Args)]
@@ -51,14 +51,9 @@ fn file_flag(flag: &str, path: Option<&Path>, inputs: &[&str]) -> Result<Option<
             "flag {flag} = -: expected a file (standard output carries the table or JSON)"
         )));
     }
-    // out_file names the flag `--out` in its messages: name this one.
-    match out_file(Some(path), inputs) {
-        Ok(Sink::File(p)) => Ok(Some(p)),
-        Ok(Sink::Stdout) => Err(usage(anyhow!("flag {flag} = -: expected a file"))),
-        Err(f) => Err(usage(anyhow!(
-            "{}",
-            format!("{:#}", f.error()).replacen("flag --out", &format!("flag {flag}"), 1)
-        ))),
+    match out_file_named(flag, Some(path), inputs)? {
+        Sink::File(p) => Ok(Some(p)),
+        Sink::Stdout => Err(usage(anyhow!("flag {flag} = -: expected a file"))),
     }
 }
 
@@ -73,18 +68,19 @@ pub fn run(a: Args) -> Result<(), Failure> {
             )))
         }
     };
-    let inputs = [a.problem.as_str()];
+    let problem = load(&a.problem)?;
+    let files = input_files(&a.problem, &problem);
+    let inputs: Vec<&str> = files.iter().map(String::as_str).collect();
     let csv = file_flag("--csv", a.csv.as_deref(), &inputs)?;
     let svg = file_flag("--svg", a.svg.as_deref(), &inputs)?;
     if let (Some(c), Some(s)) = (&csv, &svg) {
-        if c == s {
+        if same_target(c, s) {
             return Err(usage(anyhow!(
                 "flags --csv and --svg = {}: expected two different files",
                 c.display()
             )));
         }
     }
-    let problem = load(&a.problem)?;
     let bad = |e: SummaryError| {
         usage(anyhow!(
             "{}",
@@ -104,16 +100,6 @@ pub fn run(a: Args) -> Result<(), Failure> {
         write_file_named("--svg", path, &run.svg())?;
     }
     to_stdout(&text)
-}
-
-/// [`write_file`], its message naming `flag`.
-fn write_file_named(flag: &str, path: &Path, text: &str) -> Result<(), Failure> {
-    write_file(path, text).map_err(|f| {
-        usage(anyhow!(
-            "{}",
-            format!("{:#}", f.error()).replacen("flag --out", &format!("flag {flag}"), 1)
-        ))
-    })
 }
 
 /// The human-readable summary.

@@ -52,6 +52,27 @@ pub fn out_names(dir: &Path, names: &[String], inputs: &[&Path]) -> Result<(), F
             )));
         }
     }
+    // The folder is swept of temporary files before writing: none may be
+    // an input.
+    let swept = inputs.iter().find(|i| {
+        i.file_name().is_some_and(landing::files::is_temp_name)
+            && i.parent().and_then(|d| {
+                fs::canonicalize(if d.as_os_str().is_empty() {
+                    Path::new(".")
+                } else {
+                    d
+                })
+                .ok()
+            }) == fs::canonicalize(dir).ok()
+    });
+    if let Some(input) = swept {
+        return Err(usage(anyhow!(
+            "flag --out = {}: holds the input file {}, whose name is a temporary file's (the folder is \
+             swept of those before writing); expected a folder without input files named so",
+            dir.display(),
+            input.display()
+        )));
+    }
     Ok(())
 }
 
@@ -129,11 +150,16 @@ pub enum Sink {
 impl Sink {
     /// Write the command's whole output.
     pub fn emit(&self, text: &str) -> Result<(), Failure> {
+        self.emit_named("--out", text)
+    }
+
+    /// [`Sink::emit`] for the file flag `flag`, named in its messages.
+    pub fn emit_named(&self, flag: &str, text: &str) -> Result<(), Failure> {
         match self {
             Sink::Stdout => to_stdout(text),
             Sink::File(path) => {
                 sweep_for(path);
-                write_file(path, text)
+                write_file_named(flag, path, text)
             }
         }
     }
@@ -179,6 +205,15 @@ pub fn out_file_named(flag: &str, out: Option<&Path>, inputs: &[&str]) -> Result
         }
         Err(e) if e.kind() == io::ErrorKind::NotFound => {}
         Err(e) => return Err(refuse(&format!("cannot be examined: {e}"))),
+    }
+    // Writing removes a stale `.NAME.landing-tmp` first: it must not be an
+    // input.
+    if let Some(twin) = landing::files::temp_path(path) {
+        if let Some(input) = inputs.iter().find(|i| same_file(&twin, Path::new(i))) {
+            return Err(refuse(&format!(
+                "has the input file {input} as its temporary file (which writing removes)"
+            )));
+        }
     }
     // The temporary twin `.NAME.landing-tmp` must fit a file name's 255
     // bytes too: checked now, not after the work.
@@ -242,9 +277,47 @@ pub fn out_dir(dir: &Path) -> Result<(), Failure> {
 /// Write `text` to `path` whole (see [`write_atomic`]); a failure names
 /// `--out`.
 pub fn write_file(path: &Path, text: &str) -> Result<(), Failure> {
+    write_file_named("--out", path, text)
+}
+
+/// [`write_file`] for the file flag `flag`, named in its message.
+pub fn write_file_named(flag: &str, path: &Path, text: &str) -> Result<(), Failure> {
     write_atomic(path, text.as_bytes())
-        .with_context(|| format!("flag --out = {}: cannot write the file", path.display()))
+        .with_context(|| format!("flag {flag} = {}: cannot write the file", path.display()))
         .map_err(usage)
+}
+
+/// The input files of the problem `spec` as loaded: the file itself and,
+/// for a Yeadon body, its measurement file (named relative to the problem
+/// file). A built-in's name is kept too (it names no file).
+pub fn input_files(spec: &str, problem: &landing::Problem) -> Vec<String> {
+    let mut files = vec![spec.to_string()];
+    if let Some(landing::problem::BodyModel::Yeadon { measurements, .. }) =
+        problem.body.as_ref().map(|b| &b.model)
+    {
+        let folder = Path::new(spec).parent().unwrap_or(Path::new(""));
+        files.push(folder.join(measurements).to_string_lossy().into_owned());
+    }
+    files
+}
+
+/// Whether `a` and `b` name one file, existing or not: [`same_file`], or
+/// the same name in the same folder however spelt (`./p.json`, `p.json`).
+pub fn same_target(a: &Path, b: &Path) -> bool {
+    if same_file(a, b) {
+        return true;
+    }
+    let place = |p: &Path| {
+        let folder = match p.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        Some((
+            fs::canonicalize(folder).ok()?,
+            p.file_name()?.to_os_string(),
+        ))
+    };
+    a == b || place(a).is_some_and(|x| Some(x) == place(b))
 }
 
 #[cfg(test)]

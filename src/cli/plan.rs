@@ -13,7 +13,7 @@ use landing::plan::Plan;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format, PlannerFlags};
-use super::io::{out_file, out_file_named, same_file, Sink};
+use super::io::{input_files, out_file, out_file_named, same_target, Sink};
 
 /// `landing plan` flags.
 #[derive(Debug, clap::Args)]
@@ -60,14 +60,18 @@ pub fn run(a: Args) -> Result<(), Failure> {
         .iter()
         .map(|s| load(s))
         .collect::<Result<Vec<_>, _>>()?;
-    let inputs: Vec<&str> = specs.iter().map(String::as_str).collect();
+    let files: Vec<String> = specs
+        .iter()
+        .zip(&problems)
+        .flat_map(|(s, p)| input_files(s, p))
+        .collect();
+    let inputs: Vec<&str> = files.iter().map(String::as_str).collect();
     let sink = out_file(a.out.as_deref(), &inputs)?;
     let svg_sink = match &a.svg {
         Some(p) => {
             let svg = out_file_named("--svg", Some(p), &inputs)?;
             let clash = match (&sink, &svg) {
-                (Sink::File(out), Sink::File(svg)) => out == svg || same_file(out, svg),
-                (Sink::Stdout, Sink::Stdout) => true,
+                (Sink::File(out), Sink::File(svg)) => same_target(out, svg),
                 _ => false,
             };
             if clash {
@@ -154,9 +158,20 @@ pub fn run(a: Args) -> Result<(), Failure> {
                 .and_then(|t| output::flight_posture_svg(p, t, "Recommended touchdown posture")),
         });
         // No target is a result: the picture says so.
-        let name = problems.first().map_or("", |p| p.name.as_str());
-        let svg = svg.unwrap_or_else(|| output::no_posture_svg(name));
-        svg_sink.emit(&svg)?;
+        let svg = svg.unwrap_or_else(|| {
+            let name = problems.first().map_or("", |p| p.name.as_str());
+            let targets = plans.first().map_or(0, |plan| match plan {
+                AnyPlan::Landing(plan) => plan.targets.len(),
+                AnyPlan::Flight(plan) => plan.targets.len(),
+            });
+            let why = if targets == 0 {
+                "no target, so no touchdown posture to draw"
+            } else {
+                "the recommended target has no touchdown posture to draw"
+            };
+            output::no_posture_svg(name, why)
+        });
+        svg_sink.emit_named("--svg", &svg)?;
     }
     sink.emit(&text)
 }

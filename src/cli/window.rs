@@ -11,7 +11,7 @@ use landing::window::{self, WindowSettings};
 
 use super::failure::{usage, Failure};
 use super::flags::{check_omega0, load, rule_of, Format, Rule};
-use super::io::{out_file, Sink};
+use super::io::{input_files, out_file, Sink};
 
 /// `landing window` flags.
 #[derive(Debug, clap::Args)]
@@ -47,7 +47,9 @@ pub fn run(a: Args) -> Result<(), Failure> {
             a.omega_steps
         )));
     }
-    let sink = out_file(a.out.as_deref(), &[a.problem.as_str()])?;
+    let files = input_files(&a.problem, &problem);
+    let inputs: Vec<&str> = files.iter().map(String::as_str).collect();
+    let sink = out_file(a.out.as_deref(), &inputs)?;
     let rule = rule_of(&problem, a.rule);
     let settings = WindowSettings::default();
     let windows = match a.omega0 {

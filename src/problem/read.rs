@@ -204,8 +204,8 @@ fn within(what: &str, limit: &Limit) -> String {
 /// midpoint).
 type NumberOrRange = (f64, Option<[f64; 2]>);
 
-/// `[lo, hi]` of one sign, neither 0, `lo <= hi`, both within `h_max` in
-/// magnitude.
+/// `[lo, hi]` of one sign, neither 0, `lo <= hi`, both in `[h_min, h_max]`
+/// in magnitude.
 fn same_sign_range(lo: f64, hi: f64, h_min: f64, h_max: f64) -> bool {
     lo <= hi
         && lo != 0.0
@@ -496,6 +496,23 @@ impl Reader<'_> {
                 "gymnast.inertia_min_kg_m2",
                 num(imin),
                 &format!("less than gymnast.inertia_max_kg_m2 = {}", num(imax)),
+            ));
+        }
+        // Some |H| must turn at least OMEGA0_MIN at Imax and at most
+        // OMEGA0_MAX at Imin (the dismount's bounds).
+        let spread = limits::OMEGA0_MAX_RAD_S / limits::OMEGA0_MIN_RAD_S;
+        if imax > spread * imin {
+            return Err(self.invalid(
+                "gymnast.inertia_max_kg_m2",
+                num(imax),
+                &format!(
+                    "at most {} × gymnast.inertia_min_kg_m2 = {} kg m², so that some angular momentum turns \
+                     the body at {} to {} rad/s over the inertia range",
+                    num(spread),
+                    num(super::round6(spread * imin)),
+                    num(limits::OMEGA0_MIN_RAD_S),
+                    num(limits::OMEGA0_MAX_RAD_S)
+                ),
             ));
         }
         let curve = self.radius_curve(t, imin, imax, toe_m, heel_m)?;
@@ -1612,6 +1629,21 @@ impl Reader<'_> {
             num(limits::OMEGA0_MAX_RAD_S),
             num(super::round6(tightest))
         );
+        if h_min > h_max {
+            return Err(self.invalid(
+                "takeoff.angular_momentum_kg_m2_s",
+                takeoff.get(h_key).map_or_else(|| "(missing)".to_string(), show),
+                &format!(
+                    "an angular momentum, but none fits these shapes: the loosest Icm, {} kg m², is more than \
+                     {} times the tightest, {} kg m², so no |H| turns the body at {} to {} rad/s over them",
+                    num(super::round6(loosest)),
+                    num(limits::OMEGA0_MAX_RAD_S / limits::OMEGA0_MIN_RAD_S),
+                    num(super::round6(tightest)),
+                    num(limits::OMEGA0_MIN_RAD_S),
+                    num(limits::OMEGA0_MAX_RAD_S)
+                ),
+            ));
+        }
         let (h, h_range) = match takeoff.get(h_key) {
             None => return Err(self.missing("takeoff.angular_momentum_kg_m2_s", &h_rule)),
             Some(v @ Value::Array(a)) => {

@@ -270,7 +270,11 @@ fn an_empty_window_has_width_zero_not_minus_zero() {
     );
     let text = String::from_utf8_lossy(&out);
     assert!(text.contains("\"width_rad\": 0.0"), "{text}");
-    assert!(!text.contains("-0.0"), "{text}");
+    // A −0 alone (`-0.0,`), not a value such as −0.05.
+    assert!(
+        !text.contains(": -0.0,") && !text.contains(": -0.0\n"),
+        "{text}"
+    );
 }
 
 /// Numbers in a Yeadon measurement file's messages are in short form.
@@ -348,4 +352,79 @@ fn long_file_names_are_cut_or_refused_up_front() {
     );
     assert!(err.contains("at most 242 bytes"), "{err}");
     assert!(!file.exists());
+}
+
+/// A second review's holes: every command counts a Yeadon body's
+/// measurement file as an input; two spellings of one new file clash; a
+/// failed `--svg` write names `--svg`; an input named as `--out`'s
+/// temporary twin is refused; an inertia range no angular momentum fits is
+/// named at its inertia; `plan --svg -` still prints the picture.
+#[test]
+fn inputs_and_file_flags_after_review() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let bodies = Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/bodies");
+    let problem = dir.path().join("yeadon-gymnast-f160.toml");
+    let measured = dir.path().join("gymnast-f160.txt");
+    fs::copy(bodies.join("yeadon-gymnast-f160.toml"), &problem).expect("copy");
+    fs::copy(bodies.join("gymnast-f160.txt"), &measured).expect("copy");
+    let before = fs::read_to_string(&measured).expect("read");
+    let err = stderr_with(
+        landing()
+            .args(["window", "--omega-steps", "3"])
+            .arg(&problem)
+            .arg("--out")
+            .arg(&measured),
+        2,
+    );
+    assert!(err.contains("is the input file"), "{err}");
+    assert_eq!(fs::read_to_string(&measured).expect("read"), before);
+
+    let err = stderr_with(
+        landing()
+            .current_dir(dir.path())
+            .args(["plan", "paper-single", "--samples", "100"])
+            .args(["--out", "p.json", "--svg", "./p.json"]),
+        2,
+    );
+    assert!(err.contains("expected two different files"), "{err}");
+
+    let err = stderr_with(
+        landing()
+            .args(["plan", "paper-single", "--samples", "100"])
+            .args(["--svg", "/proc/landing-test.svg"]),
+        2,
+    );
+    assert!(
+        err.contains("flag --svg") && !err.contains("flag --out"),
+        "{err}"
+    );
+
+    let twin = dir.path().join(".x.csv.landing-tmp");
+    fs::write(&twin, DOUBLE).expect("write");
+    let err = stderr_with(
+        landing()
+            .args(["window", "--omega-steps", "3"])
+            .arg(&twin)
+            .arg("--out")
+            .arg(dir.path().join("x.csv")),
+        2,
+    );
+    assert!(err.contains("temporary file"), "{err}");
+    assert_eq!(fs::read_to_string(&twin).expect("read"), DOUBLE);
+
+    let wide = dir.path().join("wide.toml");
+    fs::write(
+        &wide,
+        // 13.05 > 40 × 0.3 (k = 0.064 m: an allowed inertia alone).
+        DOUBLE.replace("inertia_min_kg_m2 = 6.63", "inertia_min_kg_m2 = 0.3"),
+    )
+    .expect("write");
+    let err = stderr_with(landing().arg("window").arg(&wide), 2);
+    assert!(
+        err.contains("gymnast.inertia_max_kg_m2") && err.contains("at most 40 ×"),
+        "{err}"
+    );
+
+    let out = stdout_ok(landing().args(["plan", "paper-single", "--samples", "100", "--svg", "-"]));
+    assert!(String::from_utf8_lossy(&out).starts_with("<svg"));
 }
