@@ -1603,19 +1603,17 @@ impl Reader<'_> {
             Some(v) => return Err(self.invalid("takeoff.somersaults", show(v), &turns_rule)),
             None => return Err(self.missing("takeoff.somersaults", &turns_rule)),
         };
-        // H: |H| / (the tightest shape of the flight) at most OMEGA0_MAX.
-        let tightest = [s_takeoff, s_flight]
+        // H: |H| / (the tightest shape of the flight) at most OMEGA0_MAX,
+        // and at least OMEGA0_MIN at the loosest.
+        let (tightest, loosest) = [s_takeoff, s_flight]
             .iter()
             .chain(landing_shapes.iter())
             .map(|s| body.body.evaluate(s).icm_kg_m2)
-            .fold(gymnast.inertia_min_kg_m2, f64::min);
+            .fold(
+                (gymnast.inertia_min_kg_m2, gymnast.inertia_max_kg_m2),
+                |(lo, hi), i| (lo.min(i), hi.max(i)),
+            );
         let h_max = limits::OMEGA0_MAX_RAD_S * tightest;
-        // And at least OMEGA0_MIN at the loosest.
-        let loosest = [s_takeoff, s_flight]
-            .iter()
-            .chain(landing_shapes.iter())
-            .map(|s| body.body.evaluate(s).icm_kg_m2)
-            .fold(gymnast.inertia_max_kg_m2, f64::max);
         let h_min = limits::OMEGA0_MIN_RAD_S * loosest;
         let h_key = "angular_momentum_kg_m2_s";
         let h_rule = format!(

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use crate::common::{landing, stderr_with, stdout_ok};
+use crate::common::{landing, no_landing_double, stderr_with, stdout_ok};
 use predicates::prelude::*;
 
 const DOUBLE: &str = include_str!("../../problems/paper-double.toml");
@@ -493,17 +493,7 @@ fn plan_is_deterministic_and_matches_the_committed_results() {
 fn plan_without_a_landing_says_no_target_and_exits_0() {
     let dir = tempfile::tempdir().expect("tempdir");
     let path = dir.path().join("backward.toml");
-    std::fs::write(
-        &path,
-        DOUBLE
-            .replace("vx0_m_s = 2.44", "vx0_m_s = -5.0")
-            .replace("vy0_m_s = -6.51", "vy0_m_s = -1.0")
-            .replace(
-                "angular_momentum_kg_m2_s = 123.67",
-                "angular_momentum_kg_m2_s = 260.0",
-            ),
-    )
-    .expect("write");
+    std::fs::write(&path, no_landing_double()).expect("write");
     landing()
         .args(["plan", "--samples", "500"])
         .arg(&path)

@@ -102,3 +102,15 @@ pub fn panicking_double() -> String {
     include_str!("../../problems/paper-double.toml").to_string()
         + "\n[uncertainty]\ntouchdown_timing_s = 1e200\n"
 }
+
+/// The paper's double with no balanceable landing anywhere (travelling
+/// backward fast, barely falling, spinning hard): `plan` says "no target".
+pub fn no_landing_double() -> String {
+    include_str!("../../problems/paper-double.toml")
+        .replace("vx0_m_s = 2.44", "vx0_m_s = -5.0")
+        .replace("vy0_m_s = -6.51", "vy0_m_s = -1.0")
+        .replace(
+            "angular_momentum_kg_m2_s = 123.67",
+            "angular_momentum_kg_m2_s = 260.0",
+        )
+}

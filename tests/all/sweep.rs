@@ -7,7 +7,7 @@ use std::io::{BufRead, BufReader};
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-use crate::common::{landing, stderr_with, stdout_ok};
+use crate::common::{landing, no_landing_double, stderr_with, stdout_ok};
 
 const DOUBLE: &str = include_str!("../../problems/paper-double.toml");
 
@@ -220,17 +220,7 @@ fn plan_svg_is_its_own_file_and_no_target_is_drawn_as_such() {
     assert!(!same.exists());
     // The no-landing problem of `plan_without_a_landing_says_no_target_and_exits_0`.
     let problem = dir.path().join("backward.toml");
-    fs::write(
-        &problem,
-        DOUBLE
-            .replace("vx0_m_s = 2.44", "vx0_m_s = -5.0")
-            .replace("vy0_m_s = -6.51", "vy0_m_s = -1.0")
-            .replace(
-                "angular_momentum_kg_m2_s = 123.67",
-                "angular_momentum_kg_m2_s = 260.0",
-            ),
-    )
-    .expect("write");
+    fs::write(&problem, no_landing_double()).expect("write");
     let svg = dir.path().join("posture.svg");
     let out = stdout_ok(
         landing()
@@ -252,17 +242,7 @@ fn plan_svg_is_its_own_file_and_no_target_is_drawn_as_such() {
 fn an_empty_window_has_width_zero_not_minus_zero() {
     let dir = tempfile::tempdir().expect("tempdir");
     let problem = dir.path().join("backward.toml");
-    fs::write(
-        &problem,
-        DOUBLE
-            .replace("vx0_m_s = 2.44", "vx0_m_s = -5.0")
-            .replace("vy0_m_s = -6.51", "vy0_m_s = -1.0")
-            .replace(
-                "angular_momentum_kg_m2_s = 123.67",
-                "angular_momentum_kg_m2_s = 260.0",
-            ),
-    )
-    .expect("write");
+    fs::write(&problem, no_landing_double()).expect("write");
     let out = stdout_ok(
         landing()
             .args(["window", "--omega-steps", "5", "--format", "json"])
