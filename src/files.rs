@@ -32,7 +32,7 @@ pub fn temp_path(path: &Path) -> Option<std::path::PathBuf> {
 }
 
 /// The folder `path` is in: its parent, or `.` for a bare file name.
-fn folder_of(path: &Path) -> &Path {
+pub fn folder_of(path: &Path) -> &Path {
     match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),

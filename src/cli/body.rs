@@ -42,10 +42,12 @@ pub fn run(a: Args) -> Result<(), Failure> {
             )))
         }
     };
-    let files = input_files(&a.problem, &problem);
-    let inputs: Vec<&str> = files.iter().map(String::as_str).collect();
     let svg_sink = match &a.svg {
-        Some(p) => Some(out_file_named("--svg", Some(p), &inputs)?),
+        Some(p) => Some(out_file_named(
+            "--svg",
+            Some(p),
+            &input_files(&a.problem, &problem),
+        )?),
         None => None,
     };
     let text = match format {

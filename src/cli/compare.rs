@@ -4,7 +4,7 @@
 //! still ranked and written, and the exit status is 1. A problem file that
 //! does not load is bad input: exit 2 before any work, nothing written.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::anyhow;
 
@@ -47,8 +47,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
             .zip(&problems)
             .flat_map(|(s, p)| input_files(s, p))
             .collect();
-        let inputs: Vec<&Path> = files.iter().map(Path::new).collect();
-        out_names(dir, &names, &inputs)?;
+        out_names(dir, &names, &files)?;
         report::out_dir(dir).map_err(failure)?;
     }
     // Planned in parallel, each strategy isolated (landing::report).

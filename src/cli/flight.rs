@@ -42,7 +42,11 @@ pub struct Args {
 /// A file flag checked as `--out` is ([`out_file`]): missing or a regular
 /// file in an existing folder, not a link or an input; `-` is refused
 /// (standard output carries the table or JSON).
-fn file_flag(flag: &str, path: Option<&Path>, inputs: &[&str]) -> Result<Option<PathBuf>, Failure> {
+fn file_flag(
+    flag: &str,
+    path: Option<&Path>,
+    inputs: &[String],
+) -> Result<Option<PathBuf>, Failure> {
     let Some(path) = path else {
         return Ok(None);
     };
@@ -69,8 +73,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
         }
     };
     let problem = load(&a.problem)?;
-    let files = input_files(&a.problem, &problem);
-    let inputs: Vec<&str> = files.iter().map(String::as_str).collect();
+    let inputs = input_files(&a.problem, &problem);
     let csv = file_flag("--csv", a.csv.as_deref(), &inputs)?;
     let svg = file_flag("--svg", a.svg.as_deref(), &inputs)?;
     if let (Some(c), Some(s)) = (&csv, &svg) {

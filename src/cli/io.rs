@@ -22,9 +22,7 @@ use anyhow::{anyhow, Context};
 
 // Writing, sweeping and reading are the library's (`landing::files`),
 // shared with the Python package so both write files the same way.
-#[cfg(test)]
-use landing::files::is_temp_name;
-use landing::files::{sweep, sweep_for, write_atomic};
+use landing::files::{folder_of, is_temp_name, sweep, sweep_for, write_atomic};
 
 use super::failure::{runtime, usage, Failure};
 
@@ -32,7 +30,7 @@ use super::failure::{runtime, usage, Failure};
 /// before any work: none may be a folder (it could not be replaced) or one
 /// of the `inputs` (writing would destroy it, under any name: a hard link
 /// too, [`same_file`]).
-pub fn out_names(dir: &Path, names: &[String], inputs: &[&Path]) -> Result<(), Failure> {
+pub fn out_names(dir: &Path, names: &[String], inputs: &[String]) -> Result<(), Failure> {
     for name in names {
         let path = dir.join(name);
         let refuse = |what: String| {
@@ -45,26 +43,18 @@ pub fn out_names(dir: &Path, names: &[String], inputs: &[&Path]) -> Result<(), F
         if fs::symlink_metadata(&path).is_ok_and(|m| m.is_dir()) {
             return Err(refuse("is a folder".to_string()));
         }
-        if let Some(input) = inputs.iter().find(|i| same_file(&path, i)) {
+        if let Some(input) = inputs.iter().find(|i| same_file(&path, Path::new(i))) {
             return Err(refuse(format!(
-                "is the input file {} (writing the output would destroy it)",
-                input.display()
+                "is the input file {input} (writing the output would destroy it)"
             )));
         }
     }
     // The folder is swept of temporary files before writing: none may be
     // an input.
-    let swept = inputs.iter().find(|i| {
-        i.file_name().is_some_and(landing::files::is_temp_name)
-            && i.parent().and_then(|d| {
-                fs::canonicalize(if d.as_os_str().is_empty() {
-                    Path::new(".")
-                } else {
-                    d
-                })
-                .ok()
-            }) == fs::canonicalize(dir).ok()
-    });
+    let swept = inputs
+        .iter()
+        .map(Path::new)
+        .find(|i| i.file_name().is_some_and(is_temp_name) && same_file(folder_of(i), dir));
     if let Some(input) = swept {
         return Err(usage(anyhow!(
             "flag --out = {}: holds the input file {}, whose name is a temporary file's (the folder is \
@@ -171,13 +161,13 @@ const NAME_MAX_BYTES: usize = 255;
 /// What a file `--out` names, checked before any work: missing or a
 /// regular file in an existing folder, and not one of `inputs` (problem
 /// paths or built-in names).
-pub fn out_file(out: Option<&Path>, inputs: &[&str]) -> Result<Sink, Failure> {
+pub fn out_file(out: Option<&Path>, inputs: &[String]) -> Result<Sink, Failure> {
     out_file_named("--out", out, inputs)
 }
 
 /// [`out_file`] for the file flag `flag` (`--out`, `--svg`), named in its
 /// messages.
-pub fn out_file_named(flag: &str, out: Option<&Path>, inputs: &[&str]) -> Result<Sink, Failure> {
+pub fn out_file_named(flag: &str, out: Option<&Path>, inputs: &[String]) -> Result<Sink, Failure> {
     let Some(path) = out else {
         return Ok(Sink::Stdout);
     };
@@ -304,20 +294,9 @@ pub fn input_files(spec: &str, problem: &landing::Problem) -> Vec<String> {
 /// Whether `a` and `b` name one file, existing or not: [`same_file`], or
 /// the same name in the same folder however spelt (`./p.json`, `p.json`).
 pub fn same_target(a: &Path, b: &Path) -> bool {
-    if same_file(a, b) {
-        return true;
-    }
-    let place = |p: &Path| {
-        let folder = match p.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d,
-            _ => Path::new("."),
-        };
-        Some((
-            fs::canonicalize(folder).ok()?,
-            p.file_name()?.to_os_string(),
-        ))
-    };
-    a == b || place(a).is_some_and(|x| Some(x) == place(b))
+    a == b
+        || same_file(a, b)
+        || (a.file_name() == b.file_name() && same_file(folder_of(a), folder_of(b)))
 }
 
 #[cfg(test)]

@@ -65,11 +65,10 @@ pub fn run(a: Args) -> Result<(), Failure> {
         .zip(&problems)
         .flat_map(|(s, p)| input_files(s, p))
         .collect();
-    let inputs: Vec<&str> = files.iter().map(String::as_str).collect();
-    let sink = out_file(a.out.as_deref(), &inputs)?;
+    let sink = out_file(a.out.as_deref(), &files)?;
     let svg_sink = match &a.svg {
         Some(p) => {
-            let svg = out_file_named("--svg", Some(p), &inputs)?;
+            let svg = out_file_named("--svg", Some(p), &files)?;
             let clash = match (&sink, &svg) {
                 (Sink::File(out), Sink::File(svg)) => same_target(out, svg),
                 _ => false,

@@ -9,7 +9,7 @@
 //! the flags, the warnings and the progress display.
 
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::anyhow;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -54,7 +54,11 @@ pub fn run(a: Args) -> Result<(), Failure> {
     let out = a.out.as_path();
     let mut names = report::page_names(&found.files);
     names.extend(report::REPORT_FILES.map(String::from));
-    let inputs: Vec<&Path> = found.files.iter().map(PathBuf::as_path).collect();
+    let inputs: Vec<String> = found
+        .files
+        .iter()
+        .map(|f| f.display().to_string())
+        .collect();
     out_names(out, &names, &inputs)?;
     report::out_dir(out).map_err(failure)?;
 

@@ -47,9 +47,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
             a.omega_steps
         )));
     }
-    let files = input_files(&a.problem, &problem);
-    let inputs: Vec<&str> = files.iter().map(String::as_str).collect();
-    let sink = out_file(a.out.as_deref(), &inputs)?;
+    let sink = out_file(a.out.as_deref(), &input_files(&a.problem, &problem))?;
     let rule = rule_of(&problem, a.rule);
     let settings = WindowSettings::default();
     let windows = match a.omega0 {

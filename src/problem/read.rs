@@ -741,7 +741,8 @@ impl Reader<'_> {
             return Ok(None);
         };
         let x = as_f64(v).ok_or_else(|| self.invalid(&dotted, show(v), &allowed))?;
-        if !(x.abs() >= h_min && x.abs() <= h_max) || x == 0.0 {
+        // h_min > 0 (an inertia times a rate), so this also refuses 0 and NaN.
+        if !(h_min..=h_max).contains(&x.abs()) {
             return Err(self.invalid(&dotted, num(x), &allowed));
         }
         Ok(Some(x))
