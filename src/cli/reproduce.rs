@@ -6,7 +6,7 @@ use landing::reproduce::{self, Reproduction};
 use landing::BalanceRule;
 
 use super::failure::{runtime, Failure};
-use super::io::{out_dir, to_stderr, write_file};
+use super::io::{out_dir, out_names, to_stderr, write_file};
 
 /// `landing reproduce` flags.
 #[derive(Debug, clap::Args)]
@@ -19,6 +19,8 @@ pub struct Args {
 /// Compute both rules' reproductions and write the files.
 pub fn run(a: Args) -> Result<(), Failure> {
     out_dir(&a.out)?;
+    // Before the work: no output file may be a folder.
+    out_names(&a.out, &reproduce::FILES.map(String::from), &[])?;
     let (main, other) = rayon::join(
         || Reproduction::compute(BalanceRule::Capture),
         || Reproduction::compute(BalanceRule::Paper),

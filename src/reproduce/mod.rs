@@ -647,8 +647,26 @@ impl Fig3 {
     }
 }
 
-/// Everything `landing reproduce` writes: `(file name, contents)`, built in
-/// memory first so that a failure leaves no partial output.
+/// The names of the files `landing reproduce` writes ([`files`], in its
+/// order), known before anything is computed so that the output folder can
+/// be checked first.
+pub const FILES: [&str; 11] = [
+    "windows-single.csv",
+    "windows-double.csv",
+    "boundaries.csv",
+    "fig3.svg",
+    "fig4.svg",
+    "fig5.svg",
+    "fig6.svg",
+    "fig7.svg",
+    "fig8.svg",
+    "fig9.svg",
+    "REPORT.md",
+];
+
+/// Everything `landing reproduce` writes: `(file name, contents)`, named as
+/// [`FILES`], built in memory first so that a failure leaves no partial
+/// output.
 pub fn files(
     main: &Reproduction,
     other: &Reproduction,

@@ -168,6 +168,11 @@ fn reproduce_matches_the_committed_results() {
         v
     };
     assert_eq!(names(dir.path()), names(&committed));
+    // The names checked before the work (`reproduce::FILES`) are the files
+    // written.
+    let mut listed: Vec<String> = landing::reproduce::FILES.map(String::from).to_vec();
+    listed.sort();
+    assert_eq!(listed, names(&committed));
     for name in names(&committed) {
         let fresh = std::fs::read(dir.path().join(&name)).expect("fresh");
         let old = std::fs::read(committed.join(&name)).expect("committed");

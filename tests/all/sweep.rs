@@ -171,6 +171,19 @@ fn folder_commands_never_write_over_an_input_or_a_folder() {
     assert_eq!(fs::read_dir(&blocked).expect("ls").count(), 1);
 }
 
+/// `reproduce` checks its folder before the work too: a folder where its
+/// last file (`REPORT.md`) goes used to be found only after every figure
+/// had been computed and the ten files before it written (exit 2 then, as
+/// now, but with those files left behind).
+#[test]
+fn reproduce_refuses_a_folder_in_the_way_before_any_work() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    fs::create_dir(dir.path().join("REPORT.md")).expect("mkdir");
+    let err = stderr_with(landing().args(["reproduce", "--out"]).arg(dir.path()), 2);
+    assert!(err.contains("REPORT.md is a folder"), "{err}");
+    assert_eq!(fs::read_dir(dir.path()).expect("ls").count(), 1);
+}
+
 /// A hard link to the input is the input.
 #[test]
 fn out_as_a_hard_link_of_the_input_is_refused() {
