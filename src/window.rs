@@ -44,8 +44,8 @@
 //!   |ω0 − ω0'_k|)`; each is stored as its reach (`|M_j| / L_j`,
 //!   `|M_j − M_k| / max(L_j, L_k)`), and a point whose reach no longer covers
 //!   `ω0` is evaluated again, until none is left and `L` is stable. One grid
-//!   point per `ω0`, in turn, is evaluated anyway (which also refreshes the
-//!   bounds and re-checks points at −∞). Each solve starts from the point's
+//!   point every second `ω0`, in turn, is evaluated anyway (which also
+//!   refreshes the bounds and re-checks points at −∞). Each solve starts from the point's
 //!   last root moved by its drift in `ω0`.
 //! - **A maximised hidden maximum** `M* ≤ 0` stays non-positive while
 //!   `M* + L |ω0 − ω0'| < 0`.
@@ -292,6 +292,14 @@ const RATE_SAFETY: f64 = 2.0;
 /// bound divided by this: its certificates reach at most this many times
 /// farther than the chunk's bound alone would let them.
 const LOCAL_RATE_SPAN: f64 = 4.0;
+
+/// Continued windows per grid point refreshed in turn whatever its
+/// certificates (module docs): every grid point is evaluated at least once
+/// in this many times the grid's length of `ω0` steps. Refreshing one at
+/// every `ω0` was a fifth of a continued window's cost (1 of 4.15
+/// evaluations on `paper-double` under `capture`); the stress test of
+/// docs/model.md §4.5 finds no difference with every second.
+const REFRESH_PERIOD: usize = 2;
 
 /// Secant steps allowed per edge before the full scan takes over.
 const MAX_EDGE_STEPS: usize = 8;
@@ -982,8 +990,10 @@ struct Tracker {
     scans: u32,
     /// The last full scan's edges alternated.
     regular: bool,
-    /// The next grid point refreshed in turn.
+    /// The next grid point refreshed in turn, and the continued windows
+    /// since the last ([`REFRESH_PERIOD`]).
     cursor: usize,
+    since_refresh: usize,
     scratch: Scratch,
 }
 
@@ -1042,6 +1052,7 @@ impl Tracker {
             scans: 0,
             regular: false,
             cursor: 0,
+            since_refresh: 0,
             scratch: Scratch::default(),
         }
     }
@@ -1635,10 +1646,14 @@ impl Tracker {
             }
         }
         // Grid signs and comparisons, one point refreshed in turn whatever
-        // its margin.
-        let c = self.cursor;
-        self.refresh(td, c, evaluations)?;
-        self.cursor = (c + 1) % n;
+        // its margin, every `REFRESH_PERIOD` windows.
+        self.since_refresh += 1;
+        if self.since_refresh == REFRESH_PERIOD {
+            self.since_refresh = 0;
+            let c = self.cursor;
+            self.refresh(td, c, evaluations)?;
+            self.cursor = (c + 1) % n;
+        }
         loop {
             self.check_grid(td, rate, evaluations)?;
             rate = self.rate;

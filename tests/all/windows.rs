@@ -167,12 +167,14 @@ fn continuation_band_equals_the_full_scan_on_the_paper_problems() {
             let (cont, full) = band_matches_full_scan(&p, rule, 1000, &settings, name);
             eprintln!("{name} {rule:?}: {cont:.2} evaluations per window (full scan {full:.2})");
             // The speed aim (≤ 1.5 µs a window at ~130 ns an evaluation)
-            // needs about 11 evaluations a window; measured 4.2–4.8 here
-            // under `capture` with edges from one evaluation's tangent and
-            // per-point rate bounds (6.2–7.1 before; 59–68 for the full
-            // scan), and 6.1–7.0 under `paper`, whose two samples beside the
-            // jump at ωi = 0 are evaluated at every ω0 (docs/model.md §4.5;
-            // 102–133 for the full scan). 12 flags a regression.
+            // needs about 11 evaluations a window; measured 3.8–4.3 here
+            // under `capture` with edges from one evaluation's tangent,
+            // per-point rate bounds and a grid point refreshed in turn every
+            // second ω0 (4.2–4.8 refreshing one at every ω0; 6.2–7.1 before
+            // the tangent edges; 59–68 for the full scan), and 5.7–6.7 under
+            // `paper`, whose two samples beside the jump at ωi = 0 are
+            // evaluated at every ω0 (docs/model.md §4.5; 102–133 for the
+            // full scan). 12 flags a regression.
             assert!(
                 cont < 12.0,
                 "{name} {rule:?}: {cont} evaluations per window"
@@ -197,7 +199,8 @@ fn continuation_band_follows_windows_narrower_than_the_grid() {
         // edge its history (docs/model.md §4.5), or every ω0 is a full scan
         // (126 evaluations a window under `paper` before). Measured 4.1
         // (`capture`) and 6.8 (`paper`, two of them the samples beside its
-        // jump at ωi = 0) with tangent edges; 12 flags a regression.
+        // jump at ωi = 0) with tangent edges, 3.7 and 6.4 refreshing a grid
+        // point in turn every second ω0 only; 12 flags a regression.
         assert!(
             cont < 12.0,
             "tiny feet {rule:?}: {cont} evaluations per window"
