@@ -31,6 +31,14 @@ pub fn temp_path(path: &Path) -> Option<std::path::PathBuf> {
     Some(folder_of(path).join(format!(".{}{TMP_SUFFIX}", name.to_string_lossy())))
 }
 
+/// Whether `path`'s extension is `ext`, in any case (`X.JSON` is JSON,
+/// `P.Toml` a problem file).
+pub fn has_extension(path: &Path, ext: &str) -> bool {
+    path.extension()
+        .and_then(OsStr::to_str)
+        .is_some_and(|e| e.eq_ignore_ascii_case(ext))
+}
+
 /// The folder `path` is in: its parent, or `.` for a bare file name.
 pub fn folder_of(path: &Path) -> &Path {
     match path.parent() {

@@ -3,8 +3,12 @@
 /// A float in the shortest form that reads back to the same value, in
 /// scientific notation when the decimal form would be longer than 24
 /// characters (`1e300`, not 301 digits; `1e-30`, not 32). Every value of
-/// ordinary magnitude (1e-5 … 1e7) keeps its decimal form.
+/// ordinary magnitude (1e-5 … 1e7) keeps its decimal form; −0 is `0`.
 pub fn num(x: f64) -> String {
+    // −0 (a mirrored 0, an empty sum) is 0 to a reader.
+    if x == 0.0 {
+        return "0".to_string();
+    }
     let plain = format!("{x}");
     if plain.len() <= 24 {
         plain
@@ -20,6 +24,8 @@ mod tests {
     #[test]
     fn short_and_exact() {
         assert_eq!(num(0.04), "0.04");
+        assert_eq!(num(-0.0), "0");
+        assert_eq!(num(0.0), "0");
         assert_eq!(num(-6.51), "-6.51");
         assert_eq!(num(1e300), "1e300");
         assert_eq!(num(1e-30), "1e-30");

@@ -244,7 +244,7 @@ fn walk(
         let entry = entry?;
         let path = entry.path();
         let kind = entry.file_type()?;
-        let toml = path.extension().is_some_and(|e| e == "toml");
+        let toml = files::has_extension(&path, "toml");
         let shown = path.display();
         if kind.is_dir() {
             walk(&path, found, skipped)?;
@@ -436,7 +436,10 @@ pub fn compare(problems: &[Problem], settings: Settings<'_>) -> Vec<StrategyResu
 
 /// Write a comparison into `dir` (made ready with [`out_dir`] first):
 /// `compare.csv`, `compare.json` and the SVGs of
-/// [`crate::compare::svgs`], each whole.
+/// [`crate::compare::svgs`], each whole. An SVG of [`COMPARE_FILES`] that
+/// this comparison has nothing for (postures without a target, flight
+/// strips without a flight) is removed if an earlier run left one, so that
+/// the folder never shows a figure of another comparison.
 pub fn write_compare(dir: &Path, results: &[StrategyResult]) -> Result<(), BatchError> {
     let [csv, json, ..] = COMPARE_FILES;
     let mut files = vec![
@@ -446,6 +449,19 @@ pub fn write_compare(dir: &Path, results: &[StrategyResult]) -> Result<(), Batch
     files.extend(strategies::svgs(results).map_err(|e| BatchError::Draw(e.to_string()))?);
     for (name, body) in &files {
         write(&dir.join(name), body)?;
+    }
+    for name in strategies::SVG_FILES {
+        let stale = dir.join(name);
+        let ours = std::fs::symlink_metadata(&stale).is_ok_and(|m| m.is_file());
+        if ours && !files.iter().any(|(n, _)| n == name) {
+            std::fs::remove_file(&stale).map_err(|e| {
+                out_error(
+                    &stale,
+                    format!("cannot remove this earlier run's figure: {e}"),
+                    OutKind::Io,
+                )
+            })?;
+        }
     }
     Ok(())
 }

@@ -6,6 +6,7 @@ use anyhow::anyhow;
 
 use serde::Serialize;
 
+use landing::files::has_extension;
 use landing::output;
 use landing::plan as planner;
 use landing::plan::flight::{plan_flight, FlightPlan};
@@ -86,8 +87,8 @@ pub fn run(a: Args) -> Result<(), Failure> {
     let format = match a.format {
         Some(f) => f,
         None => match &sink {
-            Sink::File(p) if p.extension().is_some_and(|e| e == "json") => Format::Json,
-            Sink::File(p) if p.extension().is_some_and(|e| e == "csv") => Format::Csv,
+            Sink::File(p) if has_extension(p, "json") => Format::Json,
+            Sink::File(p) if has_extension(p, "csv") => Format::Csv,
             _ => Format::Table,
         },
     };

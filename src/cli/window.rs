@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::anyhow;
 
+use landing::files::has_extension;
 use landing::model::Touchdown;
 use landing::output;
 use landing::window::{self, WindowSettings};
@@ -61,7 +62,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
         None => window::band_parallel(&problem, rule, a.omega_steps, &settings),
     };
     let format = a.format.unwrap_or_else(|| match &sink {
-        Sink::File(p) if p.extension().is_some_and(|e| e == "json") => Format::Json,
+        Sink::File(p) if has_extension(p, "json") => Format::Json,
         Sink::File(_) => Format::Csv,
         Sink::Stdout if std::io::stdout().is_terminal() => Format::Table,
         Sink::Stdout => Format::Csv,

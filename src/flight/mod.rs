@@ -672,14 +672,16 @@ impl Flight {
     }
 
     /// Checks `open_s` against the schedule: the opening may not begin
-    /// before the flight shape is reached.
+    /// before the flight shape is reached, nor later than a problem file's
+    /// `technique.open_s` may say (`limits::OPEN_S`).
     pub fn check_open_s(&self, open_s: f64) -> Result<(), FlightError> {
         let lo = self.technique.tuck_duration_s;
+        let hi = crate::problem::limits::OPEN_S.hi;
         check(
             "technique.open_s",
             open_s,
-            |x| x >= lo && x <= 10.0,
-            format!("an opening time in [{lo}, 10] s after take-off (not before the tuck is complete at tuck_duration_s = {lo} s)"),
+            |x| x >= lo && x <= hi,
+            format!("an opening time in [{lo}, {hi}] s after take-off (not before the tuck is complete at tuck_duration_s = {lo} s)"),
         )
     }
 

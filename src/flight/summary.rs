@@ -177,8 +177,8 @@ pub struct FlightRun {
 
 /// The default opening-window search range of `flight` for `takeoff`
 /// (module docs): `[tuck_duration_s, max(tuck_duration_s, t_stand −
-/// opening_duration_s)]`, the upper end at most 10 s
-/// ([`Flight::check_open_s`]).
+/// opening_duration_s)]`, the upper end at most the latest opening
+/// allowed ([`Flight::check_open_s`]).
 pub fn default_open_range(flight: &Flight, takeoff: &Takeoff) -> [f64; 2] {
     let tech = flight.technique();
     let lo = tech.tuck_duration_s;
@@ -193,7 +193,7 @@ pub fn default_open_range(flight: &Flight, takeoff: &Takeoff) -> [f64; 2] {
     } else {
         lo
     };
-    let hi = (t_stand - tech.opening_duration_s).clamp(lo, 10.0);
+    let hi = (t_stand - tech.opening_duration_s).clamp(lo, crate::problem::limits::OPEN_S.hi);
     [lo, hi]
 }
 

@@ -421,3 +421,92 @@ fn inputs_and_file_flags_after_review() {
     let out = stdout_ok(landing().args(["plan", "paper-single", "--samples", "100", "--svg", "-"]));
     assert!(String::from_utf8_lossy(&out).starts_with("<svg"));
 }
+
+/// An output's extension picks its format in any case (`X.JSON` was
+/// written as CSV by `plan` and `window`), and a folder's `P.TOML` is a
+/// problem file to `report` (it was skipped, leaving "no *.toml found").
+#[test]
+fn extensions_are_read_in_any_case() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    for (command, file) in [("plan", "P.JSON"), ("window", "W.Json")] {
+        let out = dir.path().join(file);
+        let mut cmd = landing();
+        cmd.arg(command).arg("paper-single");
+        if command == "plan" {
+            cmd.args(["--samples", "100"]);
+        }
+        stdout_ok(cmd.arg("--out").arg(&out));
+        let text = fs::read_to_string(&out).expect("read");
+        assert!(
+            serde_json::from_str::<serde_json::Value>(&text).is_ok(),
+            "{command} --out {file} is not JSON: {}",
+            &text[..text.len().min(80)]
+        );
+    }
+    let problems = dir.path().join("problems");
+    fs::create_dir(&problems).expect("mkdir");
+    fs::write(problems.join("P.TOML"), DOUBLE).expect("write");
+    let report = dir.path().join("report");
+    stdout_ok(
+        landing()
+            .args(["report", "--samples", "100", "--out"])
+            .arg(&report)
+            .arg(&problems),
+    );
+    let summary = fs::read_to_string(report.join("summary.csv")).expect("summary");
+    assert_eq!(summary.lines().count(), 2, "{summary}");
+}
+
+/// A comparison written into a folder an earlier comparison used shows
+/// only its own figures: the flight strips of a comparison with a flight
+/// (`compare-flights.svg`) used to stay beside the next comparison's, which
+/// has none.
+#[test]
+fn compare_removes_an_earlier_runs_figure_it_has_nothing_for() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let flights = dir.path().join("compare-flights.svg");
+    let technique = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("problems/techniques/floor-double-back-tuck.toml");
+    stdout_ok(
+        landing()
+            .args(["compare", "--samples", "100", "--out"])
+            .arg(dir.path())
+            .arg(&technique),
+    );
+    assert!(flights.is_file(), "a flight comparison draws its strips");
+    stdout_ok(
+        landing()
+            .args(["compare", "paper-single", "--samples", "100", "--out"])
+            .arg(dir.path()),
+    );
+    assert!(
+        !flights.exists(),
+        "the earlier run's flight strips are gone"
+    );
+    assert!(dir.path().join("compare-bands.svg").is_file());
+}
+
+/// `flight --open-s` takes what a problem file's `technique.open_s` may
+/// say, [0, 5] s (it took up to 10 s, accepting openings the file refuses).
+#[test]
+fn the_opening_flag_and_key_allow_the_same_times() {
+    let problem =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/flight/floor-front-tuck.toml");
+    let err = stderr_with(
+        landing()
+            .arg("flight")
+            .arg(&problem)
+            .args(["--open-s", "7"]),
+        2,
+    );
+    assert!(
+        err.contains("flag --open-s = 7") && err.contains(", 5] s"),
+        "{err}"
+    );
+    stdout_ok(
+        landing()
+            .arg("flight")
+            .arg(&problem)
+            .args(["--open-s", "0.6"]),
+    );
+}
