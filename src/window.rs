@@ -21,8 +21,9 @@
 //! `M` is sampled on a uniform grid `t_0 … t_{n−1}` of `θ0`; every sign
 //! change between neighbours is refined to an edge with Brent's method, and
 //! every sampled local maximum that is not positive (`M_j ≤ 0`,
-//! `M_j ≥ M_{j±1}`) is maximised with Brent's method on `[t_{j−1}, t_j]` and
-//! on `[t_j, t_{j+1}]`, so that an interval narrower than the grid step that
+//! `M_j ≥ M_{j±1}`; an end of the grid compared with its one neighbour) is
+//! maximised with Brent's method on `[t_{j−1}, t_j]` and on `[t_j, t_{j+1}]`
+//! (those inside the grid), so that an interval narrower than the grid step that
 //! falls between two samples is still found (unless the margin has two maxima
 //! within one half step).
 //!
@@ -607,36 +608,38 @@ fn analyse(
     let edge = |a: f64, b: f64| roots::edge(margin, a, b, tol);
     let mut edges: Vec<ScanEdge> = Vec::new();
     let mut candidates = Vec::new();
-    for j in 0..n - 1 {
-        let (m0, m1) = (margins[j], margins[j + 1]);
-        let (in0, in1) = (m0 > 0.0, m1 > 0.0);
-        if in0 != in1 {
+    for j in 0..n {
+        let m0 = margins[j];
+        if j + 1 < n && (m0 > 0.0) != (margins[j + 1] > 0.0) {
             edges.push(ScanEdge {
                 theta: edge(thetas[j], thetas[j + 1]),
-                rising: in1,
+                rising: margins[j + 1] > 0.0,
                 lo: thetas[j],
                 hi: thetas[j + 1],
             });
         }
-        if j >= 1 && is_candidate(&margins, breaks, j) {
+        if is_candidate(&margins, breaks, j) {
             // A hidden interval: a sampled local maximum at or below zero.
             // Each half [t_{j−1}, t_j], [t_j, t_{j+1}] is maximised on its
             // own: the margin is at most M_j ≤ 0 at all three points, so an
             // interval inside it lies in one half, and a maximiser run over
             // both would settle on one of two maxima.
-            // A half across a jump is not searched (−∞).
+            // A half across a jump, or past an end of the grid, is not
+            // searched (−∞).
             let mut found = [f64::NEG_INFINITY; 2];
-            for (half, (lo, hi)) in [(thetas[j - 1], thetas[j]), (thetas[j], thetas[j + 1])]
-                .into_iter()
-                .enumerate()
-            {
-                if broken(breaks, j + half - 1) {
+            for (half, kept_half) in found.iter_mut().enumerate() {
+                let Some((a, b)) = half_of(j, half, n) else {
+                    continue;
+                };
+                if broken(breaks, a) {
                     continue;
                 }
+                let (lo, hi) = (thetas[a], thetas[b]);
                 let (kept, argmax) = search_half(margin, lo, hi, m0);
-                found[half] = kept;
+                *kept_half = kept;
                 if let Some(tm) = argmax {
-                    let (cell_lo, cell_hi) = (thetas[j - 1], thetas[j + 1]);
+                    let (c0, c1) = cell_of(j, n);
+                    let (cell_lo, cell_hi) = (thetas[c0], thetas[c1]);
                     edges.push(ScanEdge {
                         theta: edge(lo, tm),
                         rising: true,
@@ -687,17 +690,34 @@ fn search_half(margin: &impl Fn(f64) -> f64, lo: f64, hi: f64, m0: f64) -> (f64,
     (kept, (fm > 0.0).then_some(tm))
 }
 
-/// Sample `j` (not an end) is a sampled local maximum at or below zero,
-/// where the full scan looks for an interval hidden between samples: not
-/// below either neighbour, unless a jump lies between them (`breaks`).
+/// Sample `j` is a sampled local maximum at or below zero, where the full
+/// scan looks for an interval hidden between samples: not below either
+/// neighbour, unless a jump lies between them (`breaks`). An end of the
+/// grid has one neighbour, and one half to search ([`half_of`]): an
+/// interval between the end sample and the next was missed before
+/// (docs/model.md §4.2).
 fn is_candidate(margins: &[f64], breaks: &[bool], j: usize) -> bool {
+    let n = margins.len();
     let m = margins[j];
-    j >= 1
-        && j + 1 < margins.len()
+    n >= 2
         && m <= 0.0
-        && (broken(breaks, j - 1) || m >= margins[j - 1])
-        && (broken(breaks, j) || m >= margins[j + 1])
+        && (j == 0 || broken(breaks, j - 1) || m >= margins[j - 1])
+        && (j + 1 == n || broken(breaks, j) || m >= margins[j + 1])
         && m.is_finite()
+}
+
+/// The samples `(a, b)` at the ends of half `half` of the cell around
+/// sample `j` of `n`, `[t_{j−1}, t_j]` (0) or `[t_j, t_{j+1}]` (1); `None`
+/// for the half past an end of the grid.
+fn half_of(j: usize, half: usize, n: usize) -> Option<(usize, usize)> {
+    let b = j + half;
+    (b >= 1 && b < n).then(|| (b - 1, b))
+}
+
+/// The cell around sample `j` of `n`: `[t_{j−1}, t_{j+1}]`, cut at the
+/// grid's ends.
+fn cell_of(j: usize, n: usize) -> (usize, usize) {
+    (j.saturating_sub(1), (j + 1).min(n - 1))
 }
 
 /// Intervals from edges in increasing `θ0` (each `(θ0, rising)`), the margin
@@ -1316,16 +1336,15 @@ impl Tracker {
     }
 
     /// The reach of the comparison of grid points `k` and `k + 1`, where
-    /// it decides the local-maximum pattern: a point inside the grid at or
-    /// below zero is compared with both neighbours.
+    /// it decides the local-maximum pattern: a point at or below zero is
+    /// compared with its neighbours (an end with its one).
     fn pair_reach(&self, k: usize) -> f64 {
         let n = self.layout.thetas.len();
         if k + 1 >= n || broken(&self.layout.breaks, k) {
             return f64::INFINITY;
         }
         let (a, b) = (self.values[k], self.values[k + 1]);
-        let watched = |j: usize, v: f64| j >= 1 && j + 1 < n && v <= 0.0;
-        if !a.is_finite() || !b.is_finite() || !(watched(k, a) || watched(k + 1, b)) {
+        if !a.is_finite() || !b.is_finite() || !(a <= 0.0 || b <= 0.0) {
             return f64::INFINITY;
         }
         // Each value moves at most by its own bound, so the larger serves.
@@ -1410,7 +1429,9 @@ impl Tracker {
     /// ([`search_half`]'s: −∞ where it is the candidate's own sample), and
     /// the `θ0` of the side's moving end, a jump's sample (NaN for none).
     fn hidden(&self, j: usize, half: usize, found: f64) -> (f64, f64) {
-        let (a, b) = (j + half - 1, j + half);
+        let Some((a, b)) = half_of(j, half, self.layout.thetas.len()) else {
+            return (found, f64::NAN);
+        };
         if broken(&self.layout.breaks, a) || !(self.moving(a) || self.moving(b)) {
             return (found, f64::NAN);
         }
@@ -1449,8 +1470,10 @@ impl Tracker {
         for half in 0..2 {
             let (_, found, at, end) = self.candidates[k];
             let m = found[half];
-            // A half across a jump is not searched.
-            let (a, b) = (j + half - 1, j + half);
+            // A half across a jump, or past an end, is not searched.
+            let Some((a, b)) = half_of(j, half, self.layout.thetas.len()) else {
+                continue;
+            };
             if broken(&self.layout.breaks, a) {
                 continue;
             }
@@ -1476,11 +1499,7 @@ impl Tracker {
                 continue;
             }
             self.refresh(td, j, evaluations)?;
-            let (lo, hi) = if half == 0 {
-                (self.layout.thetas[j - 1], self.layout.thetas[j])
-            } else {
-                (self.layout.thetas[j], self.layout.thetas[j + 1])
-            };
+            let (lo, hi) = (self.layout.thetas[a], self.layout.thetas[b]);
             let guess = self.guesses[j];
             let spent = std::cell::Cell::new(0u32);
             let margin = |t: f64| {
@@ -1535,10 +1554,9 @@ impl Tracker {
         std::mem::swap(old, &mut self.candidates);
         let cells = &mut scratch.cells;
         cells.clear();
-        for j in 0..n - 1 {
-            let (in0, in1) = (self.values[j] > 0.0, self.values[j + 1] > 0.0);
-            if in0 != in1 {
-                cells.push((t[j], t[j + 1], in1));
+        for j in 0..n {
+            if j + 1 < n && (self.values[j] > 0.0) != (self.values[j + 1] > 0.0) {
+                cells.push((t[j], t[j + 1], self.values[j + 1] > 0.0));
             }
             if !is_candidate(&self.values, &self.layout.breaks, j) {
                 continue;
@@ -1554,23 +1572,22 @@ impl Tracker {
                     };
                     let m0 = self.values[j];
                     let breaks = &self.layout.breaks;
-                    let found = [0, 1].map(|half| {
-                        let (a, b) = (j + half - 1, j + half);
-                        if broken(breaks, a) {
-                            f64::NEG_INFINITY
-                        } else {
+                    let found = [0, 1].map(|half| match half_of(j, half, n) {
+                        Some((a, b)) if !broken(breaks, a) => {
                             search_half(&margin, t[a], t[b], m0).0
                         }
+                        _ => f64::NEG_INFINITY,
                     });
                     *evaluations += spent.get();
                     let [(f0, e0), (f1, e1)] = [0, 1].map(|half| self.hidden(j, half, found[half]));
                     (j, [f0, f1], [w0; 2], [e0, e1])
                 }
             };
+            let (c0, c1) = cell_of(j, n);
             for found in candidate.1 {
                 if found > 0.0 {
-                    cells.push((t[j - 1], t[j + 1], true));
-                    cells.push((t[j - 1], t[j + 1], false));
+                    cells.push((t[c0], t[c1], true));
+                    cells.push((t[c0], t[c1], false));
                 }
             }
             self.candidates.push(candidate);

@@ -585,6 +585,41 @@ fn jump_beside_window() -> Problem {
     )
 }
 
+/// Problem 223 of the stress test with 300 problems (seed 2026; H = 260
+/// kg m²/s, so ω0 up to 36 rad/s), on which, under `paper` at ω0 = 36.04
+/// rad/s, a 0.055 rad window lies between the grid's end sample θ0 = −1.5
+/// and the next, −1.4: both margins below zero, the end's above its
+/// neighbour's. The full scan searched only interior local maxima, so the
+/// band and the full scan agreed on no window where the dense scan of
+/// 30 001 points found balance at θ0 = −1.4952 (2026-12-18). An end sample
+/// is a candidate now, with its one half searched (docs/model.md §4.2).
+#[test]
+fn an_interval_beside_the_end_of_the_grid_is_found() {
+    let p = stress_variant(
+        [54.94108101889403, 0.20547608290136593, 0.03674621576882215],
+        [259.8754386032057, 0.9420418376100427, -4.640052465489708],
+        0.04081348858116268,
+    );
+    let settings = WindowSettings::default();
+    let td = Touchdown::from_omega0(&p, BalanceRule::Paper, 36.03679662980058);
+    let w = window(&td, &settings);
+    assert_eq!(w.intervals.len(), 1, "{:?}", w.intervals);
+    let iv = w.intervals[0];
+    // Inside the first grid cell [−1.5, −1.4], not cut.
+    assert!(
+        iv.theta0_min_rad > -1.5 && iv.theta0_max_rad < -1.4,
+        "{iv:?}"
+    );
+    assert!(!iv.is_cut(), "{iv:?}");
+    let balanced = |t: f64| td.margin(t, None).margin_j > 0.0;
+    assert!(balanced(iv.theta0_min_rad + 1e-9) && !balanced(iv.theta0_min_rad - 1e-9));
+    assert!(balanced(iv.theta0_max_rad - 1e-9) && !balanced(iv.theta0_max_rad + 1e-9));
+    // The dense scan's balancing lean is inside it.
+    assert!(iv.theta0_min_rad < -1.4952 && -1.4952 < iv.theta0_max_rad);
+    // And the band follows the full scan across the problem's ω0 range.
+    band_matches_full_scan(&p, BalanceRule::Paper, 300, &settings, "end of the grid");
+}
+
 /// `paper-double` with the stress test's gymnast (mass, toe, heel), dismount
 /// (H, vx0, vy0) and impact duration.
 fn stress_variant([mass, toe, heel]: [f64; 3], [h, vx0, vy0]: [f64; 3], dt: f64) -> Problem {
