@@ -281,8 +281,9 @@ const PAGE_STEM_MAX: usize = 100;
 /// A page file name per input: its stem with anything but ASCII letters,
 /// digits, `-` and `_` replaced by `_`, cut to `PAGE_STEM_MAX`
 /// characters, prefixed with `problem-` when empty or `index` or `summary`
-/// (the report's own files), and made unique in input order
-/// (`NAME-2.html`, `NAME-3.html`…).
+/// in any case (the report's own files), and made unique in input order
+/// (`NAME-2.html`, `NAME-3.html`…) ignoring case, as a case-insensitive
+/// file system would.
 pub fn page_names(files: &[PathBuf]) -> Vec<String> {
     let mut used = BTreeSet::new();
     files
@@ -302,14 +303,17 @@ pub fn page_names(files: &[PathBuf]) -> Vec<String> {
                 })
                 .take(PAGE_STEM_MAX)
                 .collect();
-            let stem = if stem.is_empty() || stem == "index" || stem == "summary" {
+            // Compared in any case: `INDEX.html` and `index.html`, `P.html`
+            // and `p.html` are one file on a case-insensitive file system.
+            let reserved = ["index", "summary"].iter().any(|r| stem.eq_ignore_ascii_case(r));
+            let stem = if stem.is_empty() || reserved {
                 format!("problem-{stem}")
             } else {
                 stem
             };
             let mut name = format!("{stem}.html");
             let mut k = 2;
-            while !used.insert(name.clone()) {
+            while !used.insert(name.to_ascii_lowercase()) {
                 name = format!("{stem}-{k}.html");
                 k += 1;
             }
@@ -454,13 +458,17 @@ pub fn write_compare(dir: &Path, results: &[StrategyResult]) -> Result<(), Batch
         let stale = dir.join(name);
         let ours = std::fs::symlink_metadata(&stale).is_ok_and(|m| m.is_file());
         if ours && !files.iter().any(|(n, _)| n == name) {
-            std::fs::remove_file(&stale).map_err(|e| {
-                out_error(
-                    &stale,
-                    format!("cannot remove this earlier run's figure: {e}"),
-                    OutKind::Io,
-                )
-            })?;
+            match std::fs::remove_file(&stale) {
+                // Gone meanwhile: nothing stale is left either.
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(out_error(
+                        &stale,
+                        format!("cannot remove this earlier run's figure: {e}"),
+                        OutKind::Io,
+                    ));
+                }
+                _ => {}
+            }
         }
     }
     Ok(())
@@ -497,6 +505,17 @@ mod tests {
                 "__.html",
                 "_toml.html"
             ]
+        );
+        // Names that differ only in case are one file on a case-insensitive
+        // file system (macOS, Windows): numbered apart, and `INDEX` is the
+        // report's index there.
+        let files: Vec<PathBuf> = ["a/P.toml", "b/p.TOML", "INDEX.toml", "Summary.toml"]
+            .iter()
+            .map(PathBuf::from)
+            .collect();
+        assert_eq!(
+            page_names(&files),
+            ["P.html", "p-2.html", "problem-INDEX.html", "problem-Summary.html"]
         );
     }
 

@@ -822,8 +822,10 @@ fn problems_of(problems: &Bound<'_, PyAny>) -> PyResult<Vec<Problem>> {
 /// samples, seed, objective, rule: as `Problem.plan`. out: if given, a
 /// folder (created; the `.NAME.landing-tmp` files a killed run left are
 /// removed) that receives compare.csv, compare.json and the SVGs
-/// (compare-bands.svg, compare-stick.svg, and compare-postures.svg when a
-/// strategy has a target), as `landing compare --out`, each written whole; an
+/// (compare-bands.svg, compare-stick.svg, compare-postures.svg when a
+/// strategy has a target, compare-flights.svg when one is a technique; a
+/// postures or flights figure an earlier run left is removed when this one
+/// has none), as `landing compare --out`, each written whole; an
 /// out that exists and is not a folder, or is "-", raises ProblemError.
 ///
 /// A strategy whose computation fails (a panic, a non-finite figure) does
@@ -863,7 +865,8 @@ fn compare_py<'py>(
 /// --out OUT`: one page per problem, index.html, summary.csv and
 /// summary.json (the same files, byte for byte).
 ///
-/// inputs: a problem file or folder (searched recursively for *.toml), or a
+/// inputs: a problem file or folder (searched recursively for *.toml, the
+/// extension in any case), or a
 /// sequence of them; links to folders are not followed and entries that are
 /// not regular files are skipped with a UserWarning. out: the output folder
 /// (created; the `.NAME.landing-tmp` files a killed run left are removed).

@@ -18,9 +18,10 @@ pub struct Args {
 
 /// Compute both rules' reproductions and write the files.
 pub fn run(a: Args) -> Result<(), Failure> {
-    out_dir(&a.out)?;
-    // Before the work: no output file may be a folder.
+    // Before the work (and before the folder is made ready, as compare and
+    // report do): no output file may be a folder.
     out_names(&a.out, &reproduce::FILES.map(String::from), &[])?;
+    out_dir(&a.out)?;
     let (main, other) = rayon::join(
         || Reproduction::compute(BalanceRule::Capture),
         || Reproduction::compute(BalanceRule::Paper),

@@ -253,7 +253,10 @@ impl<'p> Model<'p> {
         let tuck = flight.tuck_duration_s;
         let [olo, ohi] = flight.open_range();
         let t_fall = (t.vy_m_s + (t.vy_m_s * t.vy_m_s + 2.0 * g * t.cm_height_m).sqrt()) / g;
-        let hi = t_fall.max(ohi).clamp(tuck, 10.0);
+        // The latest opening a problem file may give (the flight's own check).
+        let hi = t_fall
+            .max(ohi)
+            .clamp(tuck, crate::problem::limits::OPEN_S.hi);
         let model = Model {
             problem,
             flight,

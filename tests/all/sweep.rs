@@ -510,3 +510,44 @@ fn the_opening_flag_and_key_allow_the_same_times() {
             .args(["--open-s", "0.6"]),
     );
 }
+
+/// The flight planner searched openings up to 10 s while the flight's own
+/// check stops at 5 s (`technique.open_s`'s range): on a slow flight (g = 1
+/// m/s², 6 s in the air) its search range passed 5 s, every opening window
+/// came back empty, and `plan` reported "no target" where `flight` finds
+/// the window 3.1877–3.2239 s. Now the plan's target lies in `flight`'s
+/// window. (Found by the review of 2026-12-18.)
+#[test]
+fn a_slow_flight_is_planned_inside_its_opening_window() {
+    let base = include_str!("../../problems/flight/floor-double-back-tuck.toml");
+    let mut text = base.to_string();
+    for (from, to) in [
+        ("gravity_m_s2 = 9.81", "gravity_m_s2 = 1.0"),
+        ("vy_m_s = 4.6", "vy_m_s = 3.0"),
+        ("angular_momentum_kg_m2_s = 73.3", "angular_momentum_kg_m2_s = 14.0"),
+        ("trunk_angle_rad = 0.345", "trunk_angle_rad = -1.0"),
+        ("open_s = [0.57, 0.67]", "open_s = [3.1, 3.3]"),
+    ] {
+        assert!(text.contains(from), "{from}");
+        text = text.replacen(from, to, 1);
+    }
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("slow.toml");
+    fs::write(&file, text).expect("write");
+    let json = |out: Vec<u8>| -> serde_json::Value { serde_json::from_slice(&out).expect("json") };
+    let flown = json(stdout_ok(landing().arg("flight").arg(&file).args(["--format", "json"])));
+    let window = &flown["opening_window"][0];
+    let (lo, hi) = (
+        window["open_min_s"].as_f64().expect("lo"),
+        window["open_max_s"].as_f64().expect("hi"),
+    );
+    assert!(lo > 3.1 && hi < 3.3, "{window}");
+    let plan = json(stdout_ok(
+        landing()
+            .arg("plan")
+            .arg(&file)
+            .args(["--samples", "200", "--format", "json"]),
+    ));
+    let open = plan["targets"][0]["open_s"].as_f64().expect("a target");
+    assert!(lo <= open && open <= hi, "target {open} outside {lo}..{hi}");
+}

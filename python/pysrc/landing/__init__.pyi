@@ -348,10 +348,12 @@ def compare(problems: Sequence[Union[Problem, _PathLike]], samples: int = 100_00
     A problem that does not load raises ProblemError before any work; a
     strategy whose computation fails is a row with status "error" and its
     message, ranked last. With ``out``, also writes compare.csv,
-    compare.json and the SVGs (compare-bands.svg, compare-stick.svg, and
-    compare-postures.svg when any strategy has a target) there (created,
-    swept of the .NAME.landing-tmp files a killed run left; each file
-    written whole), as ``landing compare --out``."""
+    compare.json and the SVGs (compare-bands.svg, compare-stick.svg,
+    compare-postures.svg when any strategy has a target, compare-flights.svg
+    when any is a technique) there (created, swept of the .NAME.landing-tmp
+    files a killed run left; each file written whole; a postures or flights
+    figure an earlier run left is removed when this one has none), as
+    ``landing compare --out``."""
 
 def report(inputs: Union[_PathLike, Sequence[_PathLike]], out: _PathLike, samples: int = 100_000,
            seed: int = 1, objective: _Objective = "stick",
@@ -359,7 +361,8 @@ def report(inputs: Union[_PathLike, Sequence[_PathLike]], out: _PathLike, sample
            progress: Optional[Callable[[int, int, str, bool], Any]] = None) -> list[_SummaryRow]:
     """The HTML report of ``landing report INPUT... --out OUT`` (the same
     files, byte for byte): a page per problem, index.html, summary.csv,
-    summary.json. Folders are searched recursively for *.toml; links to
+    summary.json. Folders are searched recursively for *.toml (the
+    extension in any case); links to
     folders are not followed, and entries that are not regular files are
     skipped with a UserWarning. ``out`` is created and swept of the
     .NAME.landing-tmp files a killed run left; pages are written whole as
