@@ -305,7 +305,9 @@ pub fn page_names(files: &[PathBuf]) -> Vec<String> {
                 .collect();
             // Compared in any case: `INDEX.html` and `index.html`, `P.html`
             // and `p.html` are one file on a case-insensitive file system.
-            let reserved = ["index", "summary"].iter().any(|r| stem.eq_ignore_ascii_case(r));
+            let reserved = ["index", "summary"]
+                .iter()
+                .any(|r| stem.eq_ignore_ascii_case(r));
             let stem = if stem.is_empty() || reserved {
                 format!("problem-{stem}")
             } else {
@@ -515,7 +517,12 @@ mod tests {
             .collect();
         assert_eq!(
             page_names(&files),
-            ["P.html", "p-2.html", "problem-INDEX.html", "problem-Summary.html"]
+            [
+                "P.html",
+                "p-2.html",
+                "problem-INDEX.html",
+                "problem-Summary.html"
+            ]
         );
     }
 

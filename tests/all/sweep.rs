@@ -524,7 +524,10 @@ fn a_slow_flight_is_planned_inside_its_opening_window() {
     for (from, to) in [
         ("gravity_m_s2 = 9.81", "gravity_m_s2 = 1.0"),
         ("vy_m_s = 4.6", "vy_m_s = 3.0"),
-        ("angular_momentum_kg_m2_s = 73.3", "angular_momentum_kg_m2_s = 14.0"),
+        (
+            "angular_momentum_kg_m2_s = 73.3",
+            "angular_momentum_kg_m2_s = 14.0",
+        ),
         ("trunk_angle_rad = 0.345", "trunk_angle_rad = -1.0"),
         ("open_s = [0.57, 0.67]", "open_s = [3.1, 3.3]"),
     ] {
@@ -535,19 +538,24 @@ fn a_slow_flight_is_planned_inside_its_opening_window() {
     let file = dir.path().join("slow.toml");
     fs::write(&file, text).expect("write");
     let json = |out: Vec<u8>| -> serde_json::Value { serde_json::from_slice(&out).expect("json") };
-    let flown = json(stdout_ok(landing().arg("flight").arg(&file).args(["--format", "json"])));
+    let flown = json(stdout_ok(
+        landing()
+            .arg("flight")
+            .arg(&file)
+            .args(["--format", "json"]),
+    ));
     let window = &flown["opening_window"][0];
     let (lo, hi) = (
         window["open_min_s"].as_f64().expect("lo"),
         window["open_max_s"].as_f64().expect("hi"),
     );
     assert!(lo > 3.1 && hi < 3.3, "{window}");
-    let plan = json(stdout_ok(
-        landing()
-            .arg("plan")
-            .arg(&file)
-            .args(["--samples", "200", "--format", "json"]),
-    ));
+    let plan = json(stdout_ok(landing().arg("plan").arg(&file).args([
+        "--samples",
+        "200",
+        "--format",
+        "json",
+    ])));
     let open = plan["targets"][0]["open_s"].as_f64().expect("a target");
     assert!(lo <= open && open <= hi, "target {open} outside {lo}..{hi}");
 }
