@@ -1,6 +1,8 @@
 //! SVG line charts (plotters, SVG backend only: plain `<text>`, no fonts
 //! needed).
 
+use plotters::coord::ranged1d::ValueFormatter;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use thiserror::Error;
@@ -159,6 +161,8 @@ fn draw(chart: &Chart, area: &DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), 
     ctx.configure_mesh()
         .x_desc(&chart.x_label)
         .y_desc(&chart.y_label)
+        .x_label_formatter(&tick_label)
+        .y_label_formatter(&tick_label)
         .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(strip)?;
@@ -243,4 +247,31 @@ fn draw(chart: &Chart, area: &DrawingArea<SVGBackend<'_>, Shift>) -> Result<(), 
 
 fn strip(e: impl std::fmt::Display) -> String {
     e.to_string()
+}
+
+/// An axis label as plotters writes it by default, without the sign of a
+/// zero: a tick at 0 reached by steps of 0.05 from −0.4 lands a rounding
+/// below it and was labelled `-0.0` (Figs. 4–7).
+fn tick_label(v: &f64) -> String {
+    let s = <RangedCoordf64 as ValueFormatter<f64>>::format(v);
+    match s.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+        _ => s,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tick_label;
+
+    /// A zero that rounding put below 0 is labelled `0.0`, as plotters
+    /// labels an exact 0; other labels are plotters' own.
+    #[test]
+    fn a_zero_tick_has_no_sign() {
+        assert_eq!(tick_label(&(-0.4 + 8.0 * 0.05)), "0.0");
+        assert_eq!(tick_label(&-0.0), "0.0");
+        assert_eq!(tick_label(&0.0), "0.0");
+        assert_eq!(tick_label(&-0.05), "-0.05");
+        assert_eq!(tick_label(&12.5), "12.5");
+    }
 }
