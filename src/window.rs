@@ -23,9 +23,9 @@
 //! every sampled local maximum that is not positive (`M_j ≤ 0`,
 //! `M_j ≥ M_{j±1}`; an end of the grid compared with its one neighbour) is
 //! maximised with Brent's method on `[t_{j−1}, t_j]` and on `[t_j, t_{j+1}]`
-//! (those inside the grid), so that an interval narrower than the grid step that
-//! falls between two samples is still found (unless the margin has two maxima
-//! within one half step).
+//! (those inside the grid), so that an interval narrower than the grid step
+//! that falls between two samples is still found (unless the margin has two
+//! maxima within one half step).
 //!
 //! # Many `ω0`: continuation ([`band`], [`touchdown_band`], [`band_parallel`])
 //!
@@ -44,10 +44,10 @@
 //!   `M_j ≥ M_k` holds while `|M_j − M_k| > max(L_j, L_k) (|ω0 − ω0'_j| +
 //!   |ω0 − ω0'_k|)`; each is stored as its reach (`|M_j| / L_j`,
 //!   `|M_j − M_k| / max(L_j, L_k)`), and a point whose reach no longer covers
-//!   `ω0` is evaluated again, until none is left and `L` is stable. One grid
-//!   point every second `ω0`, in turn, is evaluated anyway (which also
-//!   refreshes the bounds and re-checks points at −∞). Each solve starts from the point's
-//!   last root moved by its drift in `ω0`.
+//!   `ω0` is evaluated again, until none is left and `L` is stable. One
+//!   sample every second `ω0`, in turn, is evaluated anyway (which also
+//!   refreshes the bounds and re-checks points at −∞). Each solve starts
+//!   from the point's last root moved by its drift in `ω0`.
 //! - **A maximised hidden maximum** `M* ≤ 0` stays non-positive while
 //!   `M* + L |ω0 − ω0'| < 0`.
 //! - **A changed grid sign or local-maximum pattern** (an edge crossed a
@@ -294,12 +294,13 @@ const RATE_SAFETY: f64 = 2.0;
 /// farther than the chunk's bound alone would let them.
 const LOCAL_RATE_SPAN: f64 = 4.0;
 
-/// Continued windows per grid point refreshed in turn whatever its
-/// certificates (module docs): every grid point is evaluated at least once
-/// in this many times the grid's length of `ω0` steps. Refreshing one at
-/// every `ω0` was a fifth of a continued window's cost (1 of 4.15
-/// evaluations on `paper-double` under `capture`); the stress test of
-/// docs/model.md §4.5 finds no difference with every second.
+/// Continued windows per sample refreshed in turn whatever its
+/// certificates (module docs): every sample (grid points, and under `paper`
+/// the two beside each jump) is evaluated at least once in this many times
+/// their number of continued windows. Refreshing one at every `ω0` was a
+/// fifth of a continued window's cost (1 of 4.15 evaluations on
+/// `paper-double` under `capture`); the stress test of docs/model.md §4.5,
+/// on 300 problems, finds no difference with every second.
 const REFRESH_PERIOD: usize = 2;
 
 /// Secant steps allowed per edge before the full scan takes over.
@@ -1010,8 +1011,8 @@ struct Tracker {
     scans: u32,
     /// The last full scan's edges alternated.
     regular: bool,
-    /// The next grid point refreshed in turn, and the continued windows
-    /// since the last ([`REFRESH_PERIOD`]).
+    /// The next sample refreshed in turn, and the continued windows since
+    /// the last ([`REFRESH_PERIOD`]).
     cursor: usize,
     since_refresh: usize,
     scratch: Scratch,
