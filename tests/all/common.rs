@@ -114,3 +114,15 @@ pub fn no_landing_double() -> String {
             "angular_momentum_kg_m2_s = 260.0",
         )
 }
+
+/// `text` with each `(from, to)` applied once, in order; each `from` must
+/// be there (a test that edits a committed file fails loudly when the file
+/// changes instead of testing the unedited file).
+pub fn edited(text: &str, edits: &[(&str, &str)]) -> String {
+    let mut out = text.to_string();
+    for (from, to) in edits {
+        assert!(out.contains(from), "{from:?} not in the text to edit");
+        out = out.replacen(from, to, 1);
+    }
+    out
+}

@@ -7,7 +7,7 @@ use std::io::{BufRead, BufReader};
 use std::path::Path;
 use std::process::{Command, Stdio};
 
-use crate::common::{landing, no_landing_double, stderr_with, stdout_ok};
+use crate::common::{edited, landing, no_landing_double, stderr_with, stdout_ok};
 
 const DOUBLE: &str = include_str!("../../problems/paper-double.toml");
 
@@ -277,11 +277,10 @@ fn yeadon_messages_print_numbers_short() {
     let bodies = Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/bodies");
     let problem = fs::read_to_string(bodies.join("yeadon-gymnast-f160.toml")).expect("read");
     let measured = fs::read_to_string(bodies.join("gymnast-f160.txt")).expect("read");
-    assert!(measured.contains("Ls1L: 12.0"));
     fs::write(dir.path().join("yeadon-gymnast-f160.toml"), problem).expect("write");
     fs::write(
         dir.path().join("gymnast-f160.txt"),
-        measured.replace("Ls1L: 12.0", "Ls1L: 1e308"),
+        edited(&measured, &[("Ls1L: 12.0", "Ls1L: 1e308")]),
     )
     .expect("write");
     let err = stderr_with(
@@ -300,11 +299,10 @@ fn a_float_count_of_somersaults_is_named_as_such() {
     let dir = tempfile::tempdir().expect("tempdir");
     let flights = Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/flight");
     let text = fs::read_to_string(flights.join("beam-back-tuck.toml")).expect("read");
-    assert!(text.contains("somersaults = 1\n"));
     let path = dir.path().join("float.toml");
     fs::write(
         &path,
-        text.replace("somersaults = 1\n", "somersaults = 1.0\n"),
+        edited(&text, &[("somersaults = 1\n", "somersaults = 1.0\n")]),
     )
     .expect("write");
     let err = stderr_with(landing().arg("flight").arg(&path), 2);
@@ -519,21 +517,19 @@ fn the_opening_flag_and_key_allow_the_same_times() {
 /// window. (Found by the review of 2026-12-18.)
 #[test]
 fn a_slow_flight_is_planned_inside_its_opening_window() {
-    let base = include_str!("../../problems/flight/floor-double-back-tuck.toml");
-    let mut text = base.to_string();
-    for (from, to) in [
-        ("gravity_m_s2 = 9.81", "gravity_m_s2 = 1.0"),
-        ("vy_m_s = 4.6", "vy_m_s = 3.0"),
-        (
-            "angular_momentum_kg_m2_s = 73.3",
-            "angular_momentum_kg_m2_s = 14.0",
-        ),
-        ("trunk_angle_rad = 0.345", "trunk_angle_rad = -1.0"),
-        ("open_s = [0.57, 0.67]", "open_s = [3.1, 3.3]"),
-    ] {
-        assert!(text.contains(from), "{from}");
-        text = text.replacen(from, to, 1);
-    }
+    let text = edited(
+        include_str!("../../problems/flight/floor-double-back-tuck.toml"),
+        &[
+            ("gravity_m_s2 = 9.81", "gravity_m_s2 = 1.0"),
+            ("vy_m_s = 4.6", "vy_m_s = 3.0"),
+            (
+                "angular_momentum_kg_m2_s = 73.3",
+                "angular_momentum_kg_m2_s = 14.0",
+            ),
+            ("trunk_angle_rad = 0.345", "trunk_angle_rad = -1.0"),
+            ("open_s = [0.57, 0.67]", "open_s = [3.1, 3.3]"),
+        ],
+    );
     let dir = tempfile::tempdir().expect("tempdir");
     let file = dir.path().join("slow.toml");
     fs::write(&file, text).expect("write");

@@ -611,13 +611,26 @@ fn an_interval_beside_the_end_of_the_grid_is_found() {
         "{iv:?}"
     );
     assert!(!iv.is_cut(), "{iv:?}");
-    let balanced = |t: f64| td.margin(t, None).margin_j > 0.0;
-    assert!(balanced(iv.theta0_min_rad + 1e-9) && !balanced(iv.theta0_min_rad - 1e-9));
-    assert!(balanced(iv.theta0_max_rad - 1e-9) && !balanced(iv.theta0_max_rad + 1e-9));
+    assert_edges_to_1e9(&td, &iv);
     // The dense scan's balancing lean is inside it.
     assert!(iv.theta0_min_rad < -1.4952 && -1.4952 < iv.theta0_max_rad);
     // And the band follows the full scan across the problem's ω0 range.
     band_matches_full_scan(&p, BalanceRule::Paper, 300, &settings, "end of the grid");
+}
+
+/// Both edges of `iv` to 1e-9 rad on `td`'s reference margin: 1e-9 rad
+/// inside balances, 1e-9 rad outside does not (the edge accuracy README
+/// and docs/model.md §4 claim).
+fn assert_edges_to_1e9(td: &Touchdown, iv: &Interval) {
+    let balanced = |t: f64| td.margin(t, None).margin_j > 0.0;
+    assert!(
+        balanced(iv.theta0_min_rad + 1e-9) && !balanced(iv.theta0_min_rad - 1e-9),
+        "{iv:?}"
+    );
+    assert!(
+        balanced(iv.theta0_max_rad - 1e-9) && !balanced(iv.theta0_max_rad + 1e-9),
+        "{iv:?}"
+    );
 }
 
 /// `paper-double` with the stress test's gymnast (mass, toe, heel), dismount
@@ -653,9 +666,7 @@ fn a_paper_window_beside_the_jump_at_zero_spin_is_found() {
         .iter()
         .find(|iv| iv.theta0_min_rad < 0.15 && 0.15 < iv.theta0_max_rad)
         .unwrap_or_else(|| panic!("no interval holds 0.15 rad: {:?}", w.intervals));
-    let balanced = |t: f64| td.margin(t, None).margin_j > 0.0;
-    assert!(balanced(iv.theta0_min_rad + 1e-9) && !balanced(iv.theta0_min_rad - 1e-9));
-    assert!(balanced(iv.theta0_max_rad - 1e-9) && !balanced(iv.theta0_max_rad + 1e-9));
+    assert_edges_to_1e9(&td, iv);
 }
 
 /// Every positive run of the margin on a dense grid (1e-3 rad, 3001
@@ -737,9 +748,7 @@ fn the_paper_jump_is_sampled_beside_a_grid_point_and_in_a_wide_range() {
             .iter()
             .find(|iv| iv.theta0_min_rad < middle && middle < iv.theta0_max_rad)
             .unwrap_or_else(|| panic!("{label}: no interval holds {middle}: {:?}", w.intervals));
-        let balanced = |t: f64| td.margin(t, None).margin_j > 0.0;
-        assert!(balanced(iv.theta0_min_rad + 1e-9) && !balanced(iv.theta0_min_rad - 1e-9));
-        assert!(balanced(iv.theta0_max_rad - 1e-9) && !balanced(iv.theta0_max_rad + 1e-9));
+        assert_edges_to_1e9(td, iv);
     }
 }
 
