@@ -415,6 +415,10 @@ pub(super) fn outcomes_better(a: &[Outcome], b: &[Outcome]) -> bool {
     better_by_pairs(a.iter().zip(b).map(|(x, y)| (x.sticks(), y.sticks())))
 }
 
+/// Standard errors of the paired difference by which a candidate must
+/// stick more often to count as better ([`significantly_better`]).
+pub(super) const MOVE_Z: f64 = 3.0;
+
 /// McNemar's rule over paired verdicts `(a sticks, b sticks)`.
 fn better_by_pairs(pairs: impl Iterator<Item = (bool, bool)>) -> bool {
     let (mut gain, mut loss) = (0u64, 0u64);
@@ -426,5 +430,5 @@ fn better_by_pairs(pairs: impl Iterator<Item = (bool, bool)>) -> bool {
         }
     }
     let diff = gain as f64 - loss as f64;
-    diff > 3.0 * ((gain + loss) as f64).sqrt()
+    diff > MOVE_Z * ((gain + loss) as f64).sqrt()
 }

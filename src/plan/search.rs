@@ -14,19 +14,20 @@
 //! random numbers that moves only on a paired improvement more than three
 //! standard errors above zero on all samples (McNemar) and only to a lean
 //! inside an uncut window interval, so what is reported is optimal for the
-//! samples it is reported with. Each trial point is first screened on the
-//! first tenth of the samples (`screen_len`): it is evaluated on the rest
-//! only if it gains more samples than it loses there. This is a search rule
-//! (a trial that would pass on all samples but not on the screen is not
-//! taken; the search stops where no step passes both), not an
-//! approximation of what is reported: the outcomes kept and reported are
-//! every sample's.
+//! samples it is reported with. Each trial point is evaluated in stages,
+//! on the first 1/40, 1/10 and 4/10 of the samples and then on all
+//! (`stage_ends`), and dropped after a stage where its paired z lies more
+//! than 1.5 below what a trial exactly on the acceptance threshold would
+//! show there in expectation (`keeps_going`). This is a search rule (a
+//! trial that would pass on all samples but is dropped at a stage is not
+//! taken; the search stops where no step passes), not an approximation of
+//! what is reported: the outcomes kept and reported are every sample's.
 
 use argmin::core::{CostFunction, Error as ArgminError, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use rayon::prelude::*;
 
-use super::sampling::{outcomes_better, Configured, Perturbed, Samples};
+use super::sampling::{outcomes_better, Configured, Perturbed, Samples, MOVE_Z};
 use super::{Choice, Objective};
 use crate::model::Outcome;
 use crate::roots;
@@ -64,10 +65,46 @@ impl CostFunction for BoxedCost<'_, '_> {
 /// Step halvings of the polish's compass search.
 const LEVELS: usize = 4;
 
-/// The samples a polish trial is screened on first: the first tenth
-/// (rounded up).
-pub(super) fn screen_len(n: usize) -> usize {
+/// The samples whose perturbed bodies the polish keeps at its current
+/// configuration, for the θ0 trials there: the first tenth (rounded up).
+/// Beyond them a trial's bodies are computed on the fly.
+pub(super) fn cached_len(n: usize) -> usize {
     n.div_ceil(10)
+}
+
+/// Where a polish trial's stages end, of `n` samples: the first 1/40,
+/// 1/10 and 4/10 (rounded up), then all `n`; increasing, the last `n`.
+pub(super) fn stage_ends(n: usize) -> Vec<usize> {
+    let mut ends: Vec<usize> = Vec::with_capacity(4);
+    for k in [n.div_ceil(40), n.div_ceil(10), (4 * n).div_ceil(10), n] {
+        if k > 0 && ends.last().is_none_or(|&e| k > e) {
+            ends.push(k);
+        }
+    }
+    ends
+}
+
+/// How far (in standard deviations of the paired z) below a borderline
+/// trial's expectation a polish trial may fall at a stage and still go on.
+const DROP_SD: f64 = 1.5;
+
+/// Whether a polish trial with `gain` and `loss` on the first `k` of `n`
+/// samples goes on to the next stage. The move test on all `n` samples is
+/// `z = (gain − loss) / √(gain + loss) > MOVE_Z` ([`MOVE_Z`] = 3). For a
+/// trial exactly on that threshold, the discordant pairs of the first `k`
+/// samples are a `k/n` share of the whole, so its `z` on them has
+/// expectation `MOVE_Z √(k/n)` and unit standard deviation. A trial more
+/// than [`DROP_SD`] below that is dropped: at each stage about one
+/// borderline trial in 15 (`Φ(−1.5)`), far fewer truly better ones. With no
+/// discordant pair `z` is 0.
+pub(super) fn keeps_going(gain: u64, loss: u64, k: usize, n: usize) -> bool {
+    let pairs = (gain + loss) as f64;
+    let z = if pairs > 0.0 {
+        (gain as f64 - loss as f64) / pairs.sqrt()
+    } else {
+        0.0
+    };
+    z > MOVE_Z * (k as f64 / n as f64).sqrt() - DROP_SD
 }
 
 /// Samples where `a` sticks and `b` does not, and the reverse.
@@ -262,41 +299,47 @@ impl Perturbed<'_> {
 
     /// The polish's move rule: `c`'s outcomes on every sample if it sticks
     /// more often than the current best (outcomes `best_out`) by more than
-    /// three standard errors of the paired difference on *all* samples
-    /// ([`super::significantly_better`]), `None` otherwise. `c` is first screened
-    /// on the first [`screen_len`] samples: unless it gains more samples
-    /// than it loses there, it is rejected without evaluating the rest (a
-    /// search rule, not an approximation: the outcomes returned are every
-    /// sample's). `cfg`: the perturbed bodies at `c`'s `(Icm, H)`, if kept:
-    /// the screen's samples are computed there once and reused by every
+    /// [`MOVE_Z`] standard errors of the paired difference on *all* samples
+    /// ([`super::significantly_better`]), `None` otherwise. `c` is evaluated
+    /// stage by stage ([`stage_ends`]) and dropped after a stage that
+    /// [`keeps_going`] rejects, without evaluating the rest (a search rule,
+    /// not an approximation: the outcomes returned are every sample's).
+    /// `cfg`: the perturbed bodies at `c`'s `(Icm, H)`, if kept: the first
+    /// [`cached_len`] samples' are computed there once and reused by every
     /// lean tried at that body; the rest are computed on the fly (storing
     /// every sample's body costs more memory traffic than recomputing it).
     pub(super) fn improves(
         &self,
         c: Choice,
         best_out: &[Outcome],
-        cfg: Option<&mut Configured>,
+        mut cfg: Option<&mut Configured>,
         samples: &Samples,
     ) -> Option<Vec<Outcome>> {
         let n = samples.len().min(best_out.len());
-        let m = screen_len(n);
-        let fused = |range: std::ops::Range<usize>| {
-            self.outcomes_leans(c.icm, c.h, &[c.theta0], &samples.u[range])
-                .pop()
-                .unwrap_or_default()
-        };
-        let mut out = match cfg {
-            Some(cfg) => {
-                self.configure_upto(cfg, samples, m);
-                self.verdicts(c.theta0, &cfg.per_sample()[..m])
+        let cached = cached_len(n);
+        let ends = stage_ends(n);
+        let mut out: Vec<Outcome> = Vec::with_capacity(n);
+        let (mut gain, mut loss) = (0, 0);
+        for (stage, &end) in ends.iter().enumerate() {
+            let from = out.len();
+            match cfg.as_deref_mut() {
+                Some(cfg) if end <= cached => {
+                    self.configure_upto(cfg, samples, end);
+                    out.extend(self.verdicts(c.theta0, &cfg.per_sample()[from..end]));
+                }
+                _ => out.extend(
+                    self.outcomes_leans(c.icm, c.h, &[c.theta0], &samples.u[from..end])
+                        .pop()
+                        .unwrap_or_default(),
+                ),
             }
-            None => fused(0..m),
-        };
-        let (gain, loss) = gain_loss(&out, &best_out[..m]);
-        if gain <= loss {
-            return None;
+            let (g, l) = gain_loss(&out[from..end], &best_out[from..end]);
+            gain += g;
+            loss += l;
+            if stage + 1 < ends.len() && !keeps_going(gain, loss, end, n) {
+                return None;
+            }
         }
-        out.extend(fused(m..n));
         outcomes_better(&out, best_out).then_some(out)
     }
 
@@ -325,4 +368,69 @@ fn contains(uncut: &[Interval], theta0: f64) -> Option<Interval> {
         .iter()
         .find(|iv| theta0 >= iv.theta0_min_rad && theta0 <= iv.theta0_max_rad)
         .copied()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::balance::BalanceRule;
+    use crate::plan::PlanSettings;
+    use crate::problem::Problem;
+
+    /// docs/model.md §6.8: a trial's stages end at the first 1/40, 1/10 and
+    /// 4/10 of the samples (rounded up), then at all of them; stages that
+    /// would end where the previous one did are merged.
+    #[test]
+    fn a_trial_is_staged_on_a_fortieth_a_tenth_four_tenths_then_all() {
+        assert_eq!(stage_ends(100_000), vec![2_500, 10_000, 40_000, 100_000]);
+        assert_eq!(stage_ends(7), vec![1, 3, 7]);
+        assert_eq!(stage_ends(1), vec![1]);
+        assert!(stage_ends(0).is_empty());
+    }
+
+    /// The line of `keeps_going`, `z > 3 √(k/n) − 1.5`, checked on each
+    /// side at hand-computed points.
+    #[test]
+    fn a_trial_goes_on_unless_it_lies_far_below_a_borderline_trial() {
+        // k/n = 1/4: the line is z > 3 · 0.5 − 1.5 = 0.
+        assert!(keeps_going(101, 100, 25, 100)); // z = 1/√201 = 0.071
+        assert!(!keeps_going(100, 100, 25, 100)); // z = 0
+                                                  // k/n = 1/40: the line is 3/√40 − 1.5 = −1.0257.
+        assert!(keeps_going(45, 55, 1, 40)); // z = −10/√100 = −1
+        assert!(!keeps_going(45, 56, 1, 40)); // z = −11/√101 = −1.0945
+                                              // No discordant pair: z = 0, above −1.0257 but below the
+                                              // 4/10 stage's line 3 √0.4 − 1.5 = 0.397.
+        assert!(keeps_going(0, 0, 1, 40));
+        assert!(!keeps_going(0, 0, 4, 10));
+    }
+
+    /// The staged trials still find a real improvement: started a tenth
+    /// of its interval's width inside the lower edge of paper-double's
+    /// stick optimum interval, the polish moves, its point sticks
+    /// significantly more often than the start (paired z > 3), and the
+    /// outcomes it returns are every sample's, those of evaluating its
+    /// point from scratch.
+    #[test]
+    fn the_polish_moves_from_a_poor_start_to_a_significantly_better_point() {
+        let problem = Problem::builtin("paper-double").expect("built in");
+        let settings = PlanSettings::new(BalanceRule::Capture);
+        let model = Perturbed::new(&problem, &settings);
+        let c = model.optimise(Objective::StickProbability, 0)[0];
+        let iv = model.interval_of(c).expect("the optimum lies in a window");
+        let start = Choice {
+            theta0: iv.theta0_min_rad + 0.1 * iv.width_rad(),
+            ..c
+        };
+        let samples = Samples::new(1, 20_000);
+        let start_out = model
+            .outcomes_leans(start.icm, start.h, &[start.theta0], &samples.u)
+            .pop()
+            .expect("one lean");
+        let (best, best_out) = model.polish(start, start_out.clone(), &samples);
+        assert_ne!(best, start, "the polish did not move");
+        assert!(outcomes_better(&best_out, &start_out));
+        let fresh = model.outcomes(best, &samples);
+        let kept: Vec<bool> = best_out.iter().map(|o| o.sticks()).collect();
+        assert_eq!(fresh, kept);
+    }
 }
