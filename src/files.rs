@@ -11,6 +11,8 @@
 //!   leftovers removed by [`sweep_for`].
 //! - [`read_regular`] reads a problem file only if it is a regular file
 //!   (checked before opening, so a FIFO never blocks).
+//! - [`same_file`] tells whether two names are one existing file, for the
+//!   checks that no output replaces an input.
 //!
 //! Standard library only; errors are [`std::io::Error`] or, for
 //! [`read_regular`], the message the command line prints.
@@ -137,6 +139,27 @@ pub fn read_regular(path: &Path) -> Result<String, String> {
         Err(e) => return Err(format!("{file}: cannot read the file: {e}")),
     }
     fs::read_to_string(path).map_err(|e| format!("{file}: cannot read the file: {e}"))
+}
+
+/// Whether `a` and `b` are one existing file, under any names: the same
+/// device and inode on Unix (a hard link too), the same canonical path
+/// elsewhere.
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        match (fs::metadata(a), fs::metadata(b)) {
+            (Ok(x), Ok(y)) => x.dev() == y.dev() && x.ino() == y.ino(),
+            _ => false,
+        }
+    }
+    #[cfg(not(unix))]
+    {
+        match (fs::canonicalize(a), fs::canonicalize(b)) {
+            (Ok(x), Ok(y)) => x == y,
+            _ => false,
+        }
+    }
 }
 
 #[cfg(test)]

@@ -161,6 +161,64 @@ pub fn out_dir(dir: &Path) -> Result<(), BatchError> {
     Ok(())
 }
 
+/// Check the files a folder command will write into `dir` (their `names`)
+/// before any work: none may be a folder (it could not be replaced) or one
+/// of the `inputs` (writing would destroy it, under any name: a hard link
+/// too, [`files::same_file`]); and no input may lie in `dir` under a
+/// temporary file's name ([`files::is_temp_name`]), since [`out_dir`]
+/// sweeps those away. The command line and the Python package both call
+/// it, with the inputs of [`input_files`] or [`discover`].
+pub fn check_out_names(dir: &Path, names: &[String], inputs: &[PathBuf]) -> Result<(), BatchError> {
+    for name in names {
+        let path = dir.join(name);
+        let refuse = |what: String| {
+            out_error(
+                dir,
+                format!("{name} {what}; expected a folder whose output files can be replaced"),
+                OutKind::Refused,
+            )
+        };
+        if std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_dir()) {
+            return Err(refuse("is a folder".to_string()));
+        }
+        if let Some(input) = inputs.iter().find(|i| files::same_file(&path, i)) {
+            return Err(refuse(format!(
+                "is the input file {} (writing the output would destroy it)",
+                input.display()
+            )));
+        }
+    }
+    let swept = inputs.iter().find(|i| {
+        i.file_name().is_some_and(files::is_temp_name) && files::same_file(files::folder_of(i), dir)
+    });
+    if let Some(input) = swept {
+        return Err(out_error(
+            dir,
+            format!(
+                "holds the input file {}, whose name is a temporary file's (the folder is swept \
+                 of those before writing); expected a folder without input files named so",
+                input.display()
+            ),
+            OutKind::Refused,
+        ));
+    }
+    Ok(())
+}
+
+/// The files `problem` was read from: its source and, for a Yeadon body,
+/// its measurement file (named relative to the problem file). A built-in's
+/// name is kept too (it names no file, so it matches none).
+pub fn input_files(problem: &Problem) -> Vec<PathBuf> {
+    let source = Path::new(&problem.source);
+    let mut files = vec![source.to_path_buf()];
+    if let Some(crate::problem::BodyModel::Yeadon { measurements, .. }) =
+        problem.body.as_ref().map(|b| &b.model)
+    {
+        files.push(files::folder_of(source).join(measurements));
+    }
+    files
+}
+
 /// Write one output file whole ([`files::write_atomic`]).
 fn write(path: &Path, body: &str) -> Result<(), BatchError> {
     files::write_atomic(path, body.as_bytes())

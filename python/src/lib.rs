@@ -826,7 +826,9 @@ fn problems_of(problems: &Bound<'_, PyAny>) -> PyResult<Vec<Problem>> {
 /// strategy has a target, compare-flights.svg when one is a technique; a
 /// postures or flights figure an earlier run left is removed when this one
 /// has none), as `landing compare --out`, each written whole; an
-/// out that exists and is not a folder, or is "-", raises ProblemError.
+/// out that exists and is not a folder, or is "-", or where one of those
+/// files is a folder or one of the problems' files (a problem file or a
+/// Yeadon measurement file), raises ProblemError before any work.
 ///
 /// A strategy whose computation fails (a panic, a non-finite figure) does
 /// not raise: its row has status "error", the message in "error", target
@@ -849,6 +851,9 @@ fn compare_py<'py>(
     let args = PlannerArgs::new(samples, seed, objective, rule)?;
     let problems = problems_of(problems)?;
     if let Some(dir) = &out {
+        let inputs: Vec<PathBuf> = problems.iter().flat_map(report::input_files).collect();
+        let names = report::COMPARE_FILES.map(String::from);
+        report::check_out_names(dir, &names, &inputs).map_err(Error::from)?;
         report::out_dir(dir).map_err(Error::from)?;
     }
     let settings = |p: &Problem| args.settings(p);
@@ -883,8 +888,10 @@ fn compare_py<'py>(
 /// Returns the summary rows (summary.json as Python objects). A bad problem
 /// file, or one whose computation fails, does not raise: its row has status
 /// "error" and the message. Raises ProblemError for a missing input, when
-/// no *.toml is found, or when out exists and is not a folder or is "-"
-/// (standard output to the CLI), and OSError when a file cannot be written.
+/// no *.toml is found, when out exists and is not a folder or is "-"
+/// (standard output to the CLI), or when a file the report would write
+/// there is a folder or one of the problem files (before any work), and
+/// OSError when a file cannot be written.
 #[pyfunction]
 #[pyo3(
     name = "report",
@@ -919,6 +926,9 @@ fn report_py<'py>(
             warn.call1((format!("report: {message}"), &category))?;
         }
     }
+    let mut names = report::page_names(&found.files);
+    names.extend(report::REPORT_FILES.map(String::from));
+    report::check_out_names(&out, &names, &found.files).map_err(Error::from)?;
     report::out_dir(&out).map_err(Error::from)?;
     let settings = |p: &Problem| args.settings(p);
     // The first exception `progress` raised; the lock is never held while

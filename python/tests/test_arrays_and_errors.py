@@ -190,6 +190,38 @@ def test_an_out_of_dash_raises_as_the_cli(cli, tmp_path, monkeypatch):
     assert not (tmp_path / "-").exists()
 
 
+def test_an_out_whose_files_would_replace_an_input_or_a_folder_raises(cli, tmp_path):
+    """As the CLI's `--out` check (landing::report::check_out_names, which
+    both call): before any work, an output file that is one of the inputs
+    (a problem file named as compare's table) or a folder (a page name of
+    the report) is refused with the CLI's message, and nothing is written
+    or replaced. Before, compare overwrote the problem file, and report
+    planned every problem and then failed writing."""
+    text = (PROBLEMS / "paper-single.toml").read_text()
+    out = tmp_path / "out"
+    out.mkdir()
+    named = out / "compare.csv"
+    named.write_text(text)
+    want = cli.error("compare", named, "--samples", "100", "--out", out)
+    assert "compare.csv is the input file" in want
+    with pytest.raises(landing.ProblemError) as e:
+        landing.compare([str(named)], samples=100, out=out)
+    assert message(e) == want.removeprefix("flag --")
+    assert named.read_text() == text
+    assert sorted(p.name for p in out.iterdir()) == ["compare.csv"]
+
+    problem = tmp_path / "p.toml"
+    problem.write_text(text)
+    reports = tmp_path / "report"
+    (reports / "summary.csv").mkdir(parents=True)
+    want = cli.error("report", problem, "--samples", "100", "--out", reports)
+    assert "summary.csv is a folder" in want
+    with pytest.raises(landing.ProblemError) as e:
+        landing.report(problem, reports, samples=100)
+    assert message(e) == want.removeprefix("flag --")
+    assert sorted(p.name for p in reports.iterdir()) == ["summary.csv"]
+
+
 def longest_stall(call):
     """Run `call` in a thread while this thread spins in Python; return the
     longest time this thread could not run (s) and how long `call` took."""

@@ -43,11 +43,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
         }
     };
     let svg_sink = match &a.svg {
-        Some(p) => Some(out_file_named(
-            "--svg",
-            Some(p),
-            &input_files(&a.problem, &problem),
-        )?),
+        Some(p) => Some(out_file_named("--svg", Some(p), &input_files(&problem))?),
         None => None,
     };
     let text = match format {

@@ -41,12 +41,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
         .collect::<Result<Vec<_>, _>>()?;
     if let Some(dir) = &a.out {
         let names = report::COMPARE_FILES.map(String::from);
-        let files: Vec<String> = a
-            .problems
-            .iter()
-            .zip(&problems)
-            .flat_map(|(s, p)| input_files(s, p))
-            .collect();
+        let files: Vec<String> = problems.iter().flat_map(input_files).collect();
         out_names(dir, &names, &files)?;
         report::out_dir(dir).map_err(failure)?;
     }

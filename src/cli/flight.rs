@@ -73,7 +73,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
         }
     };
     let problem = load(&a.problem)?;
-    let inputs = input_files(&a.problem, &problem);
+    let inputs = input_files(&problem);
     let csv = file_flag("--csv", a.csv.as_deref(), &inputs)?;
     let svg = file_flag("--svg", a.svg.as_deref(), &inputs)?;
     if let (Some(c), Some(s)) = (&csv, &svg) {

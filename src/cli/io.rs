@@ -22,69 +22,18 @@ use anyhow::{anyhow, Context};
 
 // Writing, sweeping and reading are the library's (`landing::files`),
 // shared with the Python package so both write files the same way.
-use landing::files::{folder_of, is_temp_name, sweep, sweep_for, write_atomic};
+use landing::files::{folder_of, same_file, sweep, sweep_for, write_atomic};
+use landing::report;
 
 use super::failure::{runtime, usage, Failure};
 
 /// Check the files a folder command will write into `dir` (their `names`)
-/// before any work: none may be a folder (it could not be replaced) or one
-/// of the `inputs` (writing would destroy it, under any name: a hard link
-/// too, [`same_file`]).
+/// before any work ([`report::check_out_names`]: none a folder or an
+/// input), the message naming the flag.
 pub fn out_names(dir: &Path, names: &[String], inputs: &[String]) -> Result<(), Failure> {
-    for name in names {
-        let path = dir.join(name);
-        let refuse = |what: String| {
-            usage(anyhow!(
-                "flag --out = {}: {} {what}; expected a folder whose output files can be replaced",
-                dir.display(),
-                name
-            ))
-        };
-        if fs::symlink_metadata(&path).is_ok_and(|m| m.is_dir()) {
-            return Err(refuse("is a folder".to_string()));
-        }
-        if let Some(input) = inputs.iter().find(|i| same_file(&path, Path::new(i))) {
-            return Err(refuse(format!(
-                "is the input file {input} (writing the output would destroy it)"
-            )));
-        }
-    }
-    // The folder is swept of temporary files before writing: none may be
-    // an input.
-    let swept = inputs
-        .iter()
-        .map(Path::new)
-        .find(|i| i.file_name().is_some_and(is_temp_name) && same_file(folder_of(i), dir));
-    if let Some(input) = swept {
-        return Err(usage(anyhow!(
-            "flag --out = {}: holds the input file {}, whose name is a temporary file's (the folder is \
-             swept of those before writing); expected a folder without input files named so",
-            dir.display(),
-            input.display()
-        )));
-    }
-    Ok(())
-}
-
-/// Whether `a` and `b` are one existing file, under any names: the same
-/// device and inode on Unix (a hard link too), the same canonical path
-/// elsewhere.
-pub fn same_file(a: &Path, b: &Path) -> bool {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::MetadataExt;
-        match (fs::metadata(a), fs::metadata(b)) {
-            (Ok(x), Ok(y)) => x.dev() == y.dev() && x.ino() == y.ino(),
-            _ => false,
-        }
-    }
-    #[cfg(not(unix))]
-    {
-        match (fs::canonicalize(a), fs::canonicalize(b)) {
-            (Ok(x), Ok(y)) => x == y,
-            _ => false,
-        }
-    }
+    let inputs: Vec<PathBuf> = inputs.iter().map(PathBuf::from).collect();
+    report::check_out_names(dir, names, &inputs)
+        .map_err(|e| usage(anyhow!(e.message("flag --out"))))
 }
 
 /// Write a command's text to standard output. A reader that has gone away
@@ -277,18 +226,14 @@ pub fn write_file_named(flag: &str, path: &Path, text: &str) -> Result<(), Failu
         .map_err(usage)
 }
 
-/// The input files of the problem `spec` as loaded: the file itself and,
-/// for a Yeadon body, its measurement file (named relative to the problem
-/// file). A built-in's name is kept too (it names no file).
-pub fn input_files(spec: &str, problem: &landing::Problem) -> Vec<String> {
-    let mut files = vec![spec.to_string()];
-    if let Some(landing::problem::BodyModel::Yeadon { measurements, .. }) =
-        problem.body.as_ref().map(|b| &b.model)
-    {
-        let folder = Path::new(spec).parent().unwrap_or(Path::new(""));
-        files.push(folder.join(measurements).to_string_lossy().into_owned());
-    }
-    files
+/// The input files of a loaded problem
+/// ([`report::input_files`]: the file itself and, for a Yeadon body, its
+/// measurement file), as the `--out` checks take them.
+pub fn input_files(problem: &landing::Problem) -> Vec<String> {
+    report::input_files(problem)
+        .iter()
+        .map(|f| f.to_string_lossy().into_owned())
+        .collect()
 }
 
 /// Whether `a` and `b` name one file, existing or not: [`same_file`], or
@@ -302,6 +247,7 @@ pub fn same_target(a: &Path, b: &Path) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use landing::files::is_temp_name;
     use std::ffi::OsStr;
 
     /// Issue 7, defect 7: the names a sweep removes, and the ones it keeps.

@@ -61,11 +61,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
         .iter()
         .map(|s| load(s))
         .collect::<Result<Vec<_>, _>>()?;
-    let files: Vec<String> = specs
-        .iter()
-        .zip(&problems)
-        .flat_map(|(s, p)| input_files(s, p))
-        .collect();
+    let files: Vec<String> = problems.iter().flat_map(input_files).collect();
     let sink = out_file(a.out.as_deref(), &files)?;
     let svg_sink = match &a.svg {
         Some(p) => {

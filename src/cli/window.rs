@@ -48,7 +48,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
             a.omega_steps
         )));
     }
-    let sink = out_file(a.out.as_deref(), &input_files(&a.problem, &problem))?;
+    let sink = out_file(a.out.as_deref(), &input_files(&problem))?;
     let rule = rule_of(&problem, a.rule);
     let settings = WindowSettings::default();
     let windows = match a.omega0 {
