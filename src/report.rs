@@ -214,9 +214,31 @@ pub fn input_files(problem: &Problem) -> Vec<PathBuf> {
     if let Some(crate::problem::BodyModel::Yeadon { measurements, .. }) =
         problem.body.as_ref().map(|b| &b.model)
     {
-        files.push(files::folder_of(source).join(measurements));
+        files.push(crate::problem::measurements_path(source, measurements));
     }
     files
+}
+
+/// The files a report over the problem files `files` ([`discover`]) reads:
+/// each of them and, where one's TOML names a Yeadon measurement file
+/// (`[body] measurements`), that file too. The name is read from the TOML
+/// alone, without validating the problem, so that the files of a problem
+/// that will fail (an error page) are protected as well. For
+/// [`check_out_names`], before any work.
+pub fn report_inputs(files: &[PathBuf]) -> Vec<PathBuf> {
+    files
+        .par_iter()
+        .flat_map_iter(|file| {
+            let named = files::read_regular(file)
+                .ok()
+                .and_then(|text| text.parse::<toml::Table>().ok())
+                .and_then(|t| {
+                    let given = t.get("body")?.get("measurements")?.as_str()?;
+                    Some(crate::problem::measurements_path(file, given))
+                });
+            std::iter::once(file.clone()).chain(named)
+        })
+        .collect()
 }
 
 /// Write one output file whole ([`files::write_atomic`]).

@@ -850,6 +850,10 @@ fn compare_py<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let args = PlannerArgs::new(samples, seed, objective, rule)?;
     let problems = problems_of(problems)?;
+    for p in &problems {
+        landing::plan::flight::check_objective(p, &args.settings(p))
+            .map_err(|e| ProblemError::new_err(e.to_string()))?;
+    }
     if let Some(dir) = &out {
         let inputs: Vec<PathBuf> = problems.iter().flat_map(report::input_files).collect();
         let names = report::COMPARE_FILES.map(String::from);
@@ -928,7 +932,8 @@ fn report_py<'py>(
     }
     let mut names = report::page_names(&found.files);
     names.extend(report::REPORT_FILES.map(String::from));
-    report::check_out_names(&out, &names, &found.files).map_err(Error::from)?;
+    report::check_out_names(&out, &names, &report::report_inputs(&found.files))
+        .map_err(Error::from)?;
     report::out_dir(&out).map_err(Error::from)?;
     let settings = |p: &Problem| args.settings(p);
     // The first exception `progress` raised; the lock is never held while

@@ -222,6 +222,17 @@ def test_an_out_whose_files_would_replace_an_input_or_a_folder_raises(cli, tmp_p
     assert sorted(p.name for p in reports.iterdir()) == ["summary.csv"]
 
 
+def test_compare_refuses_robust_with_a_flight_problem_before_any_work(cli):
+    """As `landing compare` (exit 2, the same message): the robust radius is
+    not defined for a flight problem, and the objective is checked for every
+    problem before any strategy is planned (it was a failed strategy row)."""
+    flight = PROBLEMS / "flight" / "beam-back-tuck.toml"
+    want = cli.error("compare", "paper-double", flight, "--objective", "robust", "--samples", "100")
+    with pytest.raises(landing.ProblemError) as e:
+        landing.compare(["paper-double", str(flight)], objective="robust", samples=100)
+    assert message(e) == want
+
+
 def longest_stall(call):
     """Run `call` in a thread while this thread spins in Python; return the
     longest time this thread could not run (s) and how long `call` took."""

@@ -200,10 +200,12 @@ struct Scaled {
 }
 
 /// Builds the body (module docs). `mass_kg` in (0, 500), `height_m` in
-/// (0, 3): sanity bounds, not anthropometric claims.
+/// (0, 4): sanity bounds, not anthropometric claims, wider than a problem
+/// file's ranges (`limits::MASS_KG`, `limits::HEIGHT_M`, [0.5, 3] m), which
+/// are checked first and so decide.
 pub(crate) fn build(sex: Sex, mass_kg: f64, height_m: f64) -> Result<Body, BodyError> {
     check("mass_kg", mass_kg, 0.0, 500.0)?;
-    check("height_m", height_m, 0.0, 3.0)?;
+    check("height_m", height_m, 0.0, 4.0)?;
     let t = DeLevaTable::for_sex(sex);
     let k = height_m / t.stature_m;
     let fraction_sum = t.mass_fraction_sum();

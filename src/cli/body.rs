@@ -11,7 +11,7 @@ use landing::output;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format};
-use super::io::{input_files, out_file_named, to_stdout, Sink};
+use super::io::{input_files, out_file_named, to_stdout};
 
 /// `landing body` flags.
 #[derive(Debug, clap::Args)]
@@ -43,6 +43,13 @@ pub fn run(a: Args) -> Result<(), Failure> {
         }
     };
     let svg_sink = match &a.svg {
+        // The table or JSON goes to standard output: the picture there too
+        // would leave neither readable.
+        Some(p) if p.as_os_str() == "-" => {
+            return Err(usage(anyhow!(
+                "flag --svg = -: expected a file (standard output carries the table or JSON)"
+            )))
+        }
         Some(p) => Some(out_file_named("--svg", Some(p), &input_files(&problem))?),
         None => None,
     };
@@ -58,9 +65,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
             .map(|n| (n.name.as_str(), n.shape))
             .collect();
         let svg = figure::shapes_svg(&pb.body, &shapes);
-        match sink {
-            Sink::File(_) | Sink::Stdout => sink.emit_named("--svg", &svg)?,
-        }
+        sink.emit_named("--svg", &svg)?;
     }
     to_stdout(&text)
 }

@@ -9,6 +9,7 @@ use std::path::PathBuf;
 use anyhow::anyhow;
 
 use landing::compare::{self, StrategyResult};
+use landing::plan::flight::check_objective;
 use landing::report::{self, BatchError};
 
 use super::failure::{runtime, usage, Failure};
@@ -39,6 +40,9 @@ pub fn run(a: Args) -> Result<(), Failure> {
         .iter()
         .map(|s| load(s))
         .collect::<Result<Vec<_>, _>>()?;
+    for p in &problems {
+        check_objective(p, &a.planner.settings(p)).map_err(usage)?;
+    }
     if let Some(dir) = &a.out {
         let names = report::COMPARE_FILES.map(String::from);
         let files: Vec<String> = problems.iter().flat_map(input_files).collect();

@@ -9,7 +9,7 @@ use serde::Serialize;
 use landing::files::has_extension;
 use landing::output;
 use landing::plan as planner;
-use landing::plan::flight::{plan_flight, FlightPlan};
+use landing::plan::flight::{check_objective, plan_flight, FlightPlan};
 use landing::plan::Plan;
 
 use super::failure::{usage, Failure};
@@ -70,6 +70,14 @@ pub fn run(a: Args) -> Result<(), Failure> {
                 (Sink::File(out), Sink::File(svg)) => same_target(out, svg),
                 _ => false,
             };
+            // Both on standard output would print the picture and the
+            // table one after the other: neither readable.
+            if matches!((&sink, &svg), (Sink::Stdout, Sink::Stdout)) {
+                return Err(usage(anyhow!(
+                    "flag --svg = -: standard output carries the plan; expected a file, or \
+                     --out FILE for the plan"
+                )));
+            }
             if clash {
                 return Err(usage(anyhow!(
                     "flag --svg = {}: is where --out writes too; expected two different files",
@@ -96,8 +104,11 @@ pub fn run(a: Args) -> Result<(), Failure> {
             "flag --format = csv: expected problems of one kind for a plan CSV (all with [takeoff], flight plans, or all without), or table or json"
         )));
     }
-    // Flight problems are checked (objective, flight set-up) before any
-    // plan is made.
+    // Every problem's objective is checked before any plan is made (a
+    // flight problem's set-up is checked as it is planned).
+    for p in &problems {
+        check_objective(p, &a.planner.settings(p)).map_err(usage)?;
+    }
     let mut plans: Vec<AnyPlan> = Vec::with_capacity(problems.len());
     for p in &problems {
         let settings = a.planner.settings(p);

@@ -54,8 +54,7 @@ pub fn run(a: Args) -> Result<(), Failure> {
     let out = a.out.as_path();
     let mut names = report::page_names(&found.files);
     names.extend(report::REPORT_FILES.map(String::from));
-    let inputs: Vec<String> = found
-        .files
+    let inputs: Vec<String> = report::report_inputs(&found.files)
         .iter()
         .map(|f| f.display().to_string())
         .collect();

@@ -59,7 +59,9 @@
 //!    it lies in the window) sticks more often; its count is every
 //!    sample's.
 //!
-//! Ties are broken towards the earlier candidate in this order, so the same
+//! A tie in sticks goes to the larger opening margin (as the ranking's
+//! tie-breaker, [`flight_score`]); remaining ties are broken towards the
+//! earlier candidate in this order, so the same
 //! seed gives the same plan (tested).
 //!
 //! # Objectives
@@ -541,6 +543,21 @@ pub fn plan_flight_mirror_image(
     plan_with(problem, settings, true)
 }
 
+/// Whether `settings.objective` is one the planner has for `problem`:
+/// every objective for a touchdown problem, all but the robust radius for
+/// a flight problem ([`FlightPlanError::Objective`]). Front ends call it
+/// for every problem before any work, so that a batch (`plan`, `compare`)
+/// refuses the flag at once rather than after planning the others.
+pub fn check_objective(problem: &Problem, settings: &PlanSettings) -> Result<(), FlightPlanError> {
+    if problem.flight.is_some() && settings.objective == Objective::RobustRadius {
+        return Err(FlightPlanError::Objective {
+            file: problem.source.clone(),
+            objective: "robust",
+        });
+    }
+    Ok(())
+}
+
 fn plan_with(
     problem: &Problem,
     settings: &PlanSettings,
@@ -738,12 +755,27 @@ fn plan_with(
         .find(|iv| iv.lo <= nominal.open && nominal.open <= iv.hi);
     let kb = evaluate(&mut eval, nominal, nominal_iv);
 
+    // The most sticks; on a tie the larger opening margin (the reported
+    // one, to the full opening interval's edges, as `flight_score` ranks),
+    // then the first evaluated. Without the margin a tie (every sample
+    // sticking, as with no uncertainty) chose the first candidate, which
+    // may be an interval's edge.
+    let margin_of = |eval: &Evaluated, k: usize, iv: &Clipped| {
+        let open = eval.choices[k].open;
+        (open - iv.full.open_min_s).min(iv.full.open_max_s - open)
+    };
     let best_in_window = |eval: &Evaluated| {
         eval.in_window
             .iter()
             .copied()
             .fold(None::<(usize, Clipped)>, |best, (k, iv)| match best {
-                Some((b, _)) if eval.stuck(b) >= eval.stuck(k) => best,
+                Some((b, biv))
+                    if eval.stuck(b) > eval.stuck(k)
+                        || (eval.stuck(b) == eval.stuck(k)
+                            && margin_of(eval, b, &biv) >= margin_of(eval, k, &iv)) =>
+                {
+                    best
+                }
                 _ => Some((k, iv)),
             })
     };

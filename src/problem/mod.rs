@@ -189,6 +189,13 @@ pub(crate) fn round6(x: f64) -> f64 {
     format!("{x:.5e}").parse().unwrap_or(x)
 }
 
+/// Where a Yeadon measurement file named `given` in the problem file
+/// `problem_file` lies: relative to the problem file's folder (as read, and
+/// as the output checks protect it).
+pub fn measurements_path(problem_file: &Path, given: &str) -> std::path::PathBuf {
+    problem_file.parent().unwrap_or(Path::new("")).join(given)
+}
+
 /// The physical range of every number in a problem file, each with the
 /// reason for its ends (README.md "Problem files" repeats them). The
 /// paper's values (Tables 1–2) lie well inside each.

@@ -986,8 +986,13 @@ impl Reader<'_> {
                 };
                 let mass = self.required(t, s, "mass_kg", "a mass", &limits::MASS_KG)?;
                 let height = self.required(t, s, "height_m", "a height", &limits::HEIGHT_M)?;
-                let body = Body::de_leva(sex, mass, height)
-                    .map_err(|e| body_err("body.mass_kg", num(mass), e))?;
+                // A body the builder refuses is named at the key it names.
+                let body = Body::de_leva(sex, mass, height).map_err(|e| match e {
+                    crate::body::BodyError::Parameter {
+                        key: "height_m", ..
+                    } => body_err("body.height_m", num(height), e),
+                    _ => body_err("body.mass_kg", num(mass), e),
+                })?;
                 (body, BodyModel::DeLeva, Some(height))
             }
             "yeadon" => {
@@ -1013,10 +1018,7 @@ impl Reader<'_> {
                             ))
                         }
                     };
-                let base = std::path::Path::new(self.file)
-                    .parent()
-                    .unwrap_or(std::path::Path::new(""));
-                let path = base.join(given);
+                let path = super::measurements_path(std::path::Path::new(self.file), given);
                 let shown = show(&t["measurements"]);
                 let text = super::read_text(&path).map_err(|e| {
                     self.invalid(

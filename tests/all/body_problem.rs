@@ -430,3 +430,22 @@ fn committed_body_results_are_current() {
         "results/body/paper-gymnast-shapes.svg is stale"
     );
 }
+
+/// The sweep of 2026-12-18: a de Leva `height_m` of 3 m, the top of the
+/// documented range [0.5, 3] (README, "Problem files"), was refused by the
+/// body builder's own bound (0, 3), and the message named `body.mass_kg`.
+/// 3 m now builds; just above it the problem file's range refuses it at
+/// `body.height_m`.
+#[test]
+fn a_de_leva_height_at_the_top_of_its_range_builds() {
+    let text = std::fs::read_to_string(DE_LEVA).expect("committed");
+    assert_eq!(text.matches("height_m = 1.60").count(), 1);
+    let tall = Problem::from_toml_str(&text.replace("height_m = 1.60", "height_m = 3"), "t.toml")
+        .expect("3 m is inside [0.5, 3]");
+    assert!(tall.body.is_some());
+    let err = err_of(&text.replace("height_m = 1.60", "height_m = 3.01"));
+    assert!(
+        err.contains("body.height_m") && err.contains("3.01") && err.contains("[0.5, 3]"),
+        "{err}"
+    );
+}

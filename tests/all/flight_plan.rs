@@ -545,3 +545,104 @@ fn landing_shape_and_angular_momentum_are_searched() {
     let body = p.body.as_ref().expect("body");
     assert_eq!(t.landing_shape, body.shape_at(s));
 }
+
+/// Issue 7 (its last list) and the sweep of 2026-12-18: `--objective
+/// robust` with a flight problem was bad usage to `plan` (exit 2) but a
+/// failed strategy to `compare` (exit 1, after planning the others). Every
+/// problem's objective is now checked before any work: `compare` and a
+/// `plan` whose flight problem comes after a touchdown problem exit 2 with
+/// the flight problem's message, and print nothing.
+#[test]
+fn robust_with_a_flight_problem_is_refused_before_any_work() {
+    use crate::common::landing;
+    let file = "problems/flight/beam-back-tuck.toml";
+    for command in ["compare", "plan"] {
+        let run = landing()
+            .args([
+                command,
+                "paper-double",
+                file,
+                "--objective",
+                "robust",
+                "--samples",
+                "100",
+            ])
+            .assert()
+            .code(2)
+            .stdout("");
+        let err = String::from_utf8_lossy(&run.get_output().stderr).into_owned();
+        assert!(
+            err.contains(file) && err.contains("flag --objective = robust"),
+            "{command}: {err}"
+        );
+    }
+}
+
+/// The sweep of 2026-12-18: with every flight standard deviation 0 every
+/// sample of an in-window opening sticks, and the stick target was the
+/// first candidate evaluated, on the opening window's edge (margin 0 s,
+/// "0.0 ms early or late still sticks"). Ties in sticks are now broken by
+/// the opening margin, as the ranking does: the stick target sticks as
+/// often as the margin target and its margin is the margin target's.
+#[test]
+fn a_tie_in_sticks_goes_to_the_larger_opening_margin() {
+    use landing::plan::flight::plan_flight;
+    use landing::plan::{Objective, PlanSettings};
+    let text =
+        std::fs::read_to_string("problems/flight/floor-double-back-tuck.toml").expect("committed");
+    let text = format!(
+        "{text}\n[uncertainty]\ntakeoff_vx_m_s = 0\ntakeoff_vy_m_s = 0\n\
+         takeoff_trunk_angle_rad = 0\nopen_timing_s = 0\nangular_momentum_rel = 0\n"
+    );
+    let problem = landing::Problem::from_toml_str(&text, "still.toml").expect("valid");
+    let mut settings = PlanSettings::new(problem.model.balance_rule);
+    settings.samples = 200;
+    let plan = plan_flight(&problem, &settings).expect("a flight plan");
+    let of = |o: Objective| {
+        plan.targets
+            .iter()
+            .find(|t| t.optimises == Some(o))
+            .expect("each objective has a target")
+    };
+    let (stick, margin) = (of(Objective::StickProbability), of(Objective::Margin));
+    assert_eq!(stick.stick_probability, 1.0);
+    assert_eq!(margin.stick_probability, 1.0);
+    let (a, b) = (
+        stick.opening_margin_s.expect("in a window"),
+        margin.opening_margin_s.expect("in a window"),
+    );
+    assert!(
+        a > 0.0 && a >= b - 1e-12,
+        "stick target margin {a} s, margin target {b} s"
+    );
+}
+
+/// The same sweep: with `H` a range, "no target" claimed that no opening
+/// time in the `open_s` range sticks, though only the search's grid of `H`
+/// had been looked at (a band between its points held windows). The
+/// message now says what was searched.
+#[test]
+fn no_target_with_a_ranged_h_says_only_the_grid_was_searched() {
+    use crate::common::{edited, landing, stdout_ok};
+    let text =
+        std::fs::read_to_string("problems/flight/floor-double-back-tuck.toml").expect("committed");
+    let text = edited(
+        &text,
+        &[(
+            "angular_momentum_kg_m2_s = 73.3",
+            "angular_momentum_kg_m2_s = [60, 130]",
+        )],
+    );
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("ranged.toml");
+    std::fs::write(&file, text).expect("write");
+    let out = String::from_utf8(stdout_ok(
+        landing().arg("plan").arg(&file).args(["--samples", "1000"]),
+    ))
+    .expect("utf-8");
+    assert!(out.contains("no target: "), "{out}");
+    assert!(
+        out.contains("search's grid") && !out.contains("no opening time in it sticks"),
+        "{out}"
+    );
+}

@@ -416,8 +416,48 @@ fn inputs_and_file_flags_after_review() {
         "{err}"
     );
 
-    let out = stdout_ok(landing().args(["plan", "paper-single", "--samples", "100", "--svg", "-"]));
-    assert!(String::from_utf8_lossy(&out).starts_with("<svg"));
+    let table = dir.path().join("plan.txt");
+    let out = stdout_ok(
+        landing()
+            .args([
+                "plan",
+                "paper-single",
+                "--samples",
+                "100",
+                "--svg",
+                "-",
+                "--out",
+            ])
+            .arg(&table),
+    );
+    let out = String::from_utf8_lossy(&out);
+    assert!(
+        out.starts_with("<svg") && out.trim_end().ends_with("</svg>"),
+        "{out}"
+    );
+    let alone = stdout_ok(landing().args(["plan", "paper-single", "--samples", "100"]));
+    assert_eq!(fs::read(&table).expect("read"), alone);
+}
+
+/// The sweep of 2026-12-18: `--svg -` beside a table or JSON on standard
+/// output printed the picture and then the text, a stream neither an SVG
+/// reader nor a JSON parser takes. `body --svg -` is refused as `flight`'s
+/// is, and `plan --svg -` unless `--out` takes the plan to a file (exit 2,
+/// nothing printed).
+#[test]
+fn a_picture_and_a_table_never_share_standard_output() {
+    for args in [
+        &["body", "--svg", "-", "--format", "json"][..],
+        &["body", "--svg", "-"][..],
+        &["plan", "paper-single", "--samples", "100", "--svg", "-"][..],
+    ] {
+        let run = landing().args(args).assert().code(2).stdout("");
+        let err = String::from_utf8_lossy(&run.get_output().stderr).into_owned();
+        assert!(
+            err.contains("flag --svg = -: ") && err.contains("standard output carries"),
+            "{args:?}: {err}"
+        );
+    }
 }
 
 /// An output's extension picks its format in any case (`X.JSON` was
@@ -554,4 +594,50 @@ fn a_slow_flight_is_planned_inside_its_opening_window() {
     ])));
     let open = plan["targets"][0]["open_s"].as_f64().expect("a target");
     assert!(lo <= open && open <= hi, "target {open} outside {lo}..{hi}");
+}
+
+/// A hostile sweep's find (2026-12-18): `report` did not count a Yeadon
+/// body's measurement file as an input, so one kept in the output folder
+/// under a name the report writes (`summary.csv`, the problem's own page)
+/// was overwritten, and one under a temporary file's name was swept away.
+/// Each is now refused before any work (exit 2, as `compare` does), the
+/// measurement file unchanged and nothing else written.
+#[test]
+fn report_does_not_replace_or_sweep_a_measurement_file_in_its_folder() {
+    let bodies = Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/bodies");
+    let problem_text = fs::read_to_string(bodies.join("yeadon-gymnast-f160.toml")).expect("read");
+    let measured_text = fs::read_to_string(bodies.join("gymnast-f160.txt")).expect("read");
+    for (name, refusal) in [
+        ("summary.csv", "summary.csv is the input file"),
+        ("yb.html", "yb.html is the input file"),
+        (".m.landing-tmp", "whose name is a temporary file's"),
+    ] {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let problem = dir.path().join("yb.toml");
+        let text = edited(
+            &problem_text,
+            &[(
+                "measurements = \"gymnast-f160.txt\"",
+                &format!("measurements = \"{name}\""),
+            )],
+        );
+        fs::write(&problem, text).expect("write");
+        let measured = dir.path().join(name);
+        fs::write(&measured, &measured_text).expect("write");
+        let err = stderr_with(
+            landing()
+                .args(["report", "--samples", "100"])
+                .arg(&problem)
+                .arg("--out")
+                .arg(dir.path()),
+            2,
+        );
+        assert!(err.contains(refusal), "{name}: {err}");
+        assert_eq!(
+            fs::read_to_string(&measured).expect("read"),
+            measured_text,
+            "{name}"
+        );
+        assert_eq!(fs::read_dir(dir.path()).expect("ls").count(), 2, "{name}");
+    }
 }
