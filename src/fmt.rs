@@ -17,9 +17,22 @@ pub fn num(x: f64) -> String {
     }
 }
 
+/// `n` and the noun, singular for one: `1 problem`, `0 problems`
+/// (`plural` is the noun's plural).
+pub fn count(n: usize, singular: &str, plural: &str) -> String {
+    format!("{n} {}", if n == 1 { singular } else { plural })
+}
+
 #[cfg(test)]
 mod tests {
-    use super::num;
+    use super::{count, num};
+
+    #[test]
+    fn one_is_singular() {
+        assert_eq!(count(1, "problem", "problems"), "1 problem");
+        assert_eq!(count(0, "problem", "problems"), "0 problems");
+        assert_eq!(count(2, "problem", "problems"), "2 problems");
+    }
 
     #[test]
     fn short_and_exact() {

@@ -539,8 +539,8 @@ pub fn index(rows: &[SummaryRow]) -> String {
     let mut s = head("Landing report");
     let _ = writeln!(
         s,
-        "<h1>Landing report</h1><p>{} problems, {} failed. Click a column heading to sort.</p>",
-        rows.len(),
+        "<h1>Landing report</h1><p>{}, {} failed. Click a column heading to sort.</p>",
+        crate::fmt::count(rows.len(), "problem", "problems"),
         failed
     );
     let _ = writeln!(

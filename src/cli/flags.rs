@@ -119,8 +119,15 @@ pub fn check_omega0(problem: &Problem, omega0: f64) -> Result<f64, Failure> {
     // ends are negative for a forward somersault).
     let slack = 1e-12 * lo.abs().max(hi.abs());
     if !omega0.is_finite() || omega0 < lo - slack || omega0 > hi + slack {
+        // The range's ends in order: H/Imax is the lower for H > 0, the
+        // upper for a forward somersault's H < 0.
+        let ends = if problem.dismount.angular_momentum_kg_m2_s < 0.0 {
+            "[H/Imin, H/Imax]"
+        } else {
+            "[H/Imax, H/Imin]"
+        };
         return Err(usage(anyhow!(
-            "{}: flag --omega0 = {}: expected a value in [H/Imax, H/Imin] = [{}, {}] rad/s",
+            "{}: flag --omega0 = {}: expected a value in {ends} = [{}, {}] rad/s",
             problem.source,
             num(omega0),
             num(lo),

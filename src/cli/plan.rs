@@ -100,8 +100,13 @@ pub fn run(a: Args) -> Result<(), Failure> {
     // columns: one kind per file.
     let flights = problems.iter().filter(|p| p.flight.is_some()).count();
     if format == Format::Csv && flights > 0 && flights < problems.len() {
+        // Name what asked for CSV: the flag, or --out's extension.
+        let asked = match (&a.format, &sink) {
+            (None, Sink::File(p)) => format!("flag --out = {} (written as CSV)", p.display()),
+            _ => "flag --format = csv".to_string(),
+        };
         return Err(usage(anyhow!(
-            "flag --format = csv: expected problems of one kind for a plan CSV (all with [takeoff], flight plans, or all without), or table or json"
+            "{asked}: expected problems of one kind for a plan CSV (all with [takeoff], flight plans, or all without), or table or json"
         )));
     }
     // Every problem's objective is checked before any plan is made (a

@@ -14,6 +14,7 @@ use std::path::PathBuf;
 use anyhow::anyhow;
 use indicatif::{ProgressBar, ProgressStyle};
 
+use landing::fmt::count;
 use landing::report::{self, BatchError, Progress};
 
 use super::failure::{runtime, usage, Failure};
@@ -93,14 +94,14 @@ pub fn run(a: Args) -> Result<(), Failure> {
 
     let failed = rows.iter().filter(|r| r.status == "error").count();
     to_stderr(&format!(
-        "report: {} problems, {failed} failed; open {}",
-        rows.len(),
+        "report: {}, {failed} failed; open {}",
+        count(rows.len(), "problem", "problems"),
         out.join("index.html").display()
     ));
     if failed > 0 {
         return Err(runtime(anyhow!(
-            "{failed} of {} problems failed: see {}",
-            rows.len(),
+            "{failed} of {} failed: see {}",
+            count(rows.len(), "problem", "problems"),
             out.join("summary.csv").display()
         )));
     }

@@ -641,3 +641,79 @@ fn report_does_not_replace_or_sweep_a_measurement_file_in_its_folder() {
         assert_eq!(fs::read_dir(dir.path()).expect("ls").count(), 2, "{name}");
     }
 }
+
+/// Messages from the sweep of 2026-12-18: a forward somersault's `--omega0`
+/// range was labelled `[H/Imax, H/Imin]`, the wrong way round for `H < 0`;
+/// a mixed plan CSV asked for by `--out X.csv` blamed `--format`, which was
+/// not given; one problem was "1 problems".
+#[test]
+fn messages_name_what_was_given() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let forward = dir.path().join("forward.toml");
+    fs::write(
+        &forward,
+        edited(
+            DOUBLE,
+            &[(
+                "angular_momentum_kg_m2_s = 123.67",
+                "angular_momentum_kg_m2_s = -123.67",
+            )],
+        ),
+    )
+    .expect("write");
+    let err = stderr_with(
+        landing()
+            .arg("evaluate")
+            .arg(&forward)
+            .args(["--theta0", "0", "--omega0", "-1"]),
+        2,
+    );
+    assert!(
+        err.contains("expected a value in [H/Imin, H/Imax] = [-"),
+        "{err}"
+    );
+    let err = stderr_with(
+        landing().args(["evaluate", "paper-double", "--theta0", "0", "--omega0", "1"]),
+        2,
+    );
+    assert!(
+        err.contains("expected a value in [H/Imax, H/Imin] = [9."),
+        "{err}"
+    );
+
+    let csv = dir.path().join("mixed.csv");
+    let err = stderr_with(
+        landing()
+            .args([
+                "plan",
+                "paper-single",
+                "problems/flight/beam-back-tuck.toml",
+            ])
+            .args(["--samples", "100", "--out"])
+            .arg(&csv),
+        2,
+    );
+    assert!(
+        err.contains("flag --out = ") && err.contains("(written as CSV)"),
+        "{err}"
+    );
+    assert!(!err.contains("--format"), "{err}");
+    assert!(!csv.exists());
+
+    let out = dir.path().join("report");
+    let done = landing()
+        .args([
+            "report",
+            "problems/paper-single.toml",
+            "--samples",
+            "100",
+            "--out",
+        ])
+        .arg(&out)
+        .assert()
+        .success();
+    let said = String::from_utf8_lossy(&done.get_output().stderr).into_owned();
+    assert!(said.contains("report: 1 problem, 0 failed"), "{said}");
+    let index = fs::read_to_string(out.join("index.html")).expect("index");
+    assert!(index.contains("<p>1 problem, 0 failed."), "{index}");
+}
