@@ -167,7 +167,7 @@ pub fn out_dir(dir: &Path) -> Result<(), BatchError> {
 /// too, [`files::same_file`]); and no input may lie in `dir` under a
 /// temporary file's name ([`files::is_temp_name`]), since [`out_dir`]
 /// sweeps those away. The command line and the Python package both call
-/// it, with the inputs of [`input_files`] or [`discover`].
+/// it, with the inputs of [`input_files`] or [`report_inputs`].
 pub fn check_out_names(dir: &Path, names: &[String], inputs: &[PathBuf]) -> Result<(), BatchError> {
     for name in names {
         let path = dir.join(name);

@@ -7,11 +7,12 @@ use std::path::PathBuf;
 use anyhow::anyhow;
 use landing::body::summary::{self, BodySummary};
 use landing::body::{figure, Shape};
+use landing::files::sweep_for;
 use landing::output;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format};
-use super::io::{input_files, out_file_named, to_stdout};
+use super::io::{file_flag, input_files, to_stdout, write_file_named};
 
 /// `landing body` flags.
 #[derive(Debug, clap::Args)]
@@ -42,30 +43,22 @@ pub fn run(a: Args) -> Result<(), Failure> {
             )))
         }
     };
-    let svg_sink = match &a.svg {
-        // The table or JSON goes to standard output: the picture there too
-        // would leave neither readable.
-        Some(p) if p.as_os_str() == "-" => {
-            return Err(usage(anyhow!(
-                "flag --svg = -: expected a file (standard output carries the table or JSON)"
-            )))
-        }
-        Some(p) => Some(out_file_named("--svg", Some(p), &input_files(&problem))?),
-        None => None,
-    };
+    // The table or JSON goes to standard output: `--svg -` is refused.
+    let svg_file = file_flag("--svg", a.svg.as_deref(), &input_files(&problem))?;
     let text = match format {
         Format::Json => output::json(&doc),
         _ => table(&doc),
     };
     // `summary` succeeded, so the problem has a body.
-    if let (Some(sink), Some(pb)) = (svg_sink, &problem.body) {
+    if let (Some(path), Some(pb)) = (svg_file, &problem.body) {
         let shapes: Vec<(&str, Shape)> = pb
             .shapes
             .iter()
             .map(|n| (n.name.as_str(), n.shape))
             .collect();
         let svg = figure::shapes_svg(&pb.body, &shapes);
-        sink.emit_named("--svg", &svg)?;
+        sweep_for(&path);
+        write_file_named("--svg", &path, &svg)?;
     }
     to_stdout(&text)
 }

@@ -5,7 +5,7 @@
 //! the files.
 
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::anyhow;
 
@@ -14,7 +14,7 @@ use landing::output;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format};
-use super::io::{input_files, out_file_named, same_target, to_stdout, write_file_named, Sink};
+use super::io::{file_flag, input_files, same_target, to_stdout, write_file_named};
 
 /// `landing flight` flags.
 #[derive(Debug, clap::Args)]
@@ -37,28 +37,6 @@ pub struct Args {
     /// Also write the stick-figure strip of the flight (SVG) to this file.
     #[arg(long)]
     svg: Option<PathBuf>,
-}
-
-/// A file flag checked as `--out` is ([`out_file`]): missing or a regular
-/// file in an existing folder, not a link or an input; `-` is refused
-/// (standard output carries the table or JSON).
-fn file_flag(
-    flag: &str,
-    path: Option<&Path>,
-    inputs: &[String],
-) -> Result<Option<PathBuf>, Failure> {
-    let Some(path) = path else {
-        return Ok(None);
-    };
-    if path.as_os_str() == "-" {
-        return Err(usage(anyhow!(
-            "flag {flag} = -: expected a file (standard output carries the table or JSON)"
-        )));
-    }
-    match out_file_named(flag, Some(path), inputs)? {
-        Sink::File(p) => Ok(Some(p)),
-        Sink::Stdout => Err(usage(anyhow!("flag {flag} = -: expected a file"))),
-    }
 }
 
 /// Fly, print, write.

@@ -226,6 +226,28 @@ pub fn write_file_named(flag: &str, path: &Path, text: &str) -> Result<(), Failu
         .map_err(usage)
 }
 
+/// A file flag checked as `--out` is ([`out_file_named`]): missing or a regular
+/// file in an existing folder, not a link or an input; `-` is refused
+/// (standard output carries the table or JSON).
+pub fn file_flag(
+    flag: &str,
+    path: Option<&Path>,
+    inputs: &[String],
+) -> Result<Option<PathBuf>, Failure> {
+    let Some(path) = path else {
+        return Ok(None);
+    };
+    if path.as_os_str() == "-" {
+        return Err(usage(anyhow!(
+            "flag {flag} = -: expected a file (standard output carries the table or JSON)"
+        )));
+    }
+    match out_file_named(flag, Some(path), inputs)? {
+        Sink::File(p) => Ok(Some(p)),
+        Sink::Stdout => Err(usage(anyhow!("flag {flag} = -: expected a file"))),
+    }
+}
+
 /// The input files of a loaded problem
 /// ([`report::input_files`]: the file itself and, for a Yeadon body, its
 /// measurement file), as the `--out` checks take them.

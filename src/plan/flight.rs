@@ -80,8 +80,9 @@
 //! Every objective's optimum is reported, ranked by the chosen one, with the
 //! problem's own technique (nominal `open_s`, `s`, `H`) as the baseline. A
 //! target's `open_s` always lies in its opening window; when the `open_s`
-//! range meets no opening interval at any `(s, H)` there is no target (the
-//! baseline still reports its stick probability and failure split).
+//! range meets no opening interval at any `(s, H)` point of the search's
+//! grid (5 per ranged variable) there is no target (the baseline still
+//! reports its stick probability and failure split).
 
 use std::sync::atomic::{AtomicU64, Ordering as AtomicOrdering};
 use std::sync::{Arc, Mutex};
@@ -563,12 +564,7 @@ fn plan_with(
     settings: &PlanSettings,
     mirror: bool,
 ) -> Result<FlightPlan, FlightPlanError> {
-    if settings.objective == Objective::RobustRadius {
-        return Err(FlightPlanError::Objective {
-            file: problem.source.clone(),
-            objective: "robust",
-        });
-    }
+    check_objective(problem, settings)?;
     let model = Model::new(problem, settings, mirror)?;
     let f = model.flight;
     let samples = Samples::shared(settings.seed, settings.samples);
@@ -760,10 +756,7 @@ fn plan_with(
     // then the first evaluated. Without the margin a tie (every sample
     // sticking, as with no uncertainty) chose the first candidate, which
     // may be an interval's edge.
-    let margin_of = |eval: &Evaluated, k: usize, iv: &Clipped| {
-        let open = eval.choices[k].open;
-        (open - iv.full.open_min_s).min(iv.full.open_max_s - open)
-    };
+    let margin_at = |eval: &Evaluated, k: usize, iv: Clipped| margin_of(&(eval.choices[k], iv));
     let best_in_window = |eval: &Evaluated| {
         eval.in_window
             .iter()
@@ -772,7 +765,7 @@ fn plan_with(
                 Some((b, biv))
                     if eval.stuck(b) > eval.stuck(k)
                         || (eval.stuck(b) == eval.stuck(k)
-                            && margin_of(eval, b, &biv) >= margin_of(eval, k, &iv)) =>
+                            && margin_at(eval, b, biv) >= margin_at(eval, k, iv)) =>
                 {
                     best
                 }

@@ -393,15 +393,17 @@ mod tests {
     #[test]
     fn a_trial_goes_on_unless_it_lies_far_below_a_borderline_trial() {
         // k/n = 1/4: the line is z > 3 · 0.5 − 1.5 = 0.
-        assert!(keeps_going(101, 100, 25, 100)); // z = 1/√201 = 0.071
-        assert!(!keeps_going(100, 100, 25, 100)); // z = 0
-                                                  // k/n = 1/40: the line is 3/√40 − 1.5 = −1.0257.
-        assert!(keeps_going(45, 55, 1, 40)); // z = −10/√100 = −1
-        assert!(!keeps_going(45, 56, 1, 40)); // z = −11/√101 = −1.0945
-                                              // No discordant pair: z = 0, above −1.0257 but below the
-                                              // 4/10 stage's line 3 √0.4 − 1.5 = 0.397.
-        assert!(keeps_going(0, 0, 1, 40));
-        assert!(!keeps_going(0, 0, 4, 10));
+        // z = 1/√201 = 0.071, then z = 0.
+        assert!(keeps_going(101, 100, 25_000, 100_000));
+        assert!(!keeps_going(100, 100, 25_000, 100_000));
+        // k/n = 1/40: the line is 3/√40 − 1.5 = −1.0257.
+        // z = −10/√100 = −1, then z = −11/√101 = −1.0945.
+        assert!(keeps_going(45, 55, 2_500, 100_000));
+        assert!(!keeps_going(45, 56, 2_500, 100_000));
+        // No discordant pair: z = 0, above −1.0257 but below the 4/10
+        // stage's line 3 √0.4 − 1.5 = 0.397.
+        assert!(keeps_going(0, 0, 2_500, 100_000));
+        assert!(!keeps_going(0, 0, 40_000, 100_000));
     }
 
     /// The staged trials still find a real improvement: started a tenth

@@ -986,13 +986,10 @@ impl Reader<'_> {
                 };
                 let mass = self.required(t, s, "mass_kg", "a mass", &limits::MASS_KG)?;
                 let height = self.required(t, s, "height_m", "a height", &limits::HEIGHT_M)?;
-                // A body the builder refuses is named at the key it names.
-                let body = Body::de_leva(sex, mass, height).map_err(|e| match e {
-                    crate::body::BodyError::Parameter {
-                        key: "height_m", ..
-                    } => body_err("body.height_m", num(height), e),
-                    _ => body_err("body.mass_kg", num(mass), e),
-                })?;
+                // The builder's own bounds are wider than the limits just
+                // checked, so it refuses nothing a problem file can give.
+                let body = Body::de_leva(sex, mass, height)
+                    .map_err(|e| body_err("body.mass_kg", num(mass), e))?;
                 (body, BodyModel::DeLeva, Some(height))
             }
             "yeadon" => {

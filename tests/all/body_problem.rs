@@ -434,8 +434,8 @@ fn committed_body_results_are_current() {
 /// The sweep of 2026-12-18: a de Leva `height_m` of 3 m, the top of the
 /// documented range [0.5, 3] (README, "Problem files"), was refused by the
 /// body builder's own bound (0, 3), and the message named `body.mass_kg`.
-/// 3 m now builds; just above it the problem file's range refuses it at
-/// `body.height_m`.
+/// 3 m now builds (the part that failed); just above it the problem file's
+/// range refuses it at `body.height_m`, as it did.
 #[test]
 fn a_de_leva_height_at_the_top_of_its_range_builds() {
     let text = std::fs::read_to_string(DE_LEVA).expect("committed");

@@ -549,9 +549,10 @@ fn landing_shape_and_angular_momentum_are_searched() {
 /// Issue 7 (its last list) and the sweep of 2026-12-18: `--objective
 /// robust` with a flight problem was bad usage to `plan` (exit 2) but a
 /// failed strategy to `compare` (exit 1, after planning the others). Every
-/// problem's objective is now checked before any work: `compare` and a
-/// `plan` whose flight problem comes after a touchdown problem exit 2 with
-/// the flight problem's message, and print nothing.
+/// problem's objective is now checked before any work: `compare` exits 2
+/// with the flight problem's message and prints nothing (the part that
+/// failed); `plan` with the flight problem after a touchdown problem did so
+/// already (it prints only after every plan) and is checked to stay so.
 #[test]
 fn robust_with_a_flight_problem_is_refused_before_any_work() {
     use crate::common::landing;

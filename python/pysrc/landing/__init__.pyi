@@ -345,9 +345,11 @@ def compare(problems: Sequence[Union[Problem, _PathLike]], samples: int = 100_00
             out: Optional[_PathLike] = None) -> _Comparison:
     """Compare strategies (one problem each) planned with the same settings:
     the dict of ``landing compare ... --format json`` ({"strategies": [...]}).
-    A problem that does not load raises ProblemError before any work; a
-    strategy whose computation fails is a row with status "error" and its
-    message, ranked last. With ``out``, also writes compare.csv,
+    A problem that does not load, objective "robust" with a flight problem,
+    or an ``out`` where an output file would replace a folder or one of the
+    problems' files raises ProblemError before any work; a strategy whose
+    computation fails is a row with status "error" and its message, ranked
+    last. With ``out``, also writes compare.csv,
     compare.json and the SVGs (compare-bands.svg, compare-stick.svg,
     compare-postures.svg when any strategy has a target, compare-flights.svg
     when any is a technique) there (created, swept of the .NAME.landing-tmp
@@ -368,9 +370,11 @@ def report(inputs: Union[_PathLike, Sequence[_PathLike]], out: _PathLike, sample
     .NAME.landing-tmp files a killed run left; pages are written whole as
     drawn, index.html last. Returns summary.json's rows; a bad problem file
     (or a failed computation) gets an "error" row instead of raising.
-    Raises ProblemError for a missing input, no *.toml found, or an ``out``
+    Raises ProblemError for a missing input, no *.toml found, an ``out``
     that exists and is not a folder or is "-" (standard output to the
-    CLI); OSError when a file cannot be written. Runs on all cores (the
+    CLI), or one where a file the report writes would replace a folder or
+    a problem's file (its TOML or Yeadon measurements), before any work;
+    OSError when a file cannot be written. Runs on all cores (the
     problems in parallel) with the GIL released.
 
     ``progress``, if given, is called as ``progress(done, total, input,
