@@ -123,9 +123,20 @@ pub fn out_file_named(flag: &str, out: Option<&Path>, inputs: &[String]) -> Resu
     if path.as_os_str() == "-" {
         return Ok(Sink::Stdout);
     }
+    checked_file(flag, path, inputs, " (or - for standard output)").map(Sink::File)
+}
+
+/// The checks of [`out_file_named`] on a file `path` (not `-`); `dash`
+/// is the refusals' hint at `-` (empty for a flag that refuses it).
+fn checked_file(
+    flag: &str,
+    path: &Path,
+    inputs: &[String],
+    dash: &str,
+) -> Result<PathBuf, Failure> {
     let refuse = |what: &str| {
         usage(anyhow!(
-            "flag {flag} = {}: {what}; expected a regular file (or - for standard output)",
+            "flag {flag} = {}: {what}; expected a regular file{dash}",
             path.display()
         ))
     };
@@ -174,7 +185,7 @@ pub fn out_file_named(flag: &str, out: Option<&Path>, inputs: &[String]) -> Resu
             )));
         }
     }
-    Ok(Sink::File(path.to_path_buf()))
+    Ok(path.to_path_buf())
 }
 
 /// Make a folder `--out` ready: refuse anything existing that is not a
@@ -242,10 +253,7 @@ pub fn file_flag(
             "flag {flag} = -: expected a file (standard output carries the table or JSON)"
         )));
     }
-    match out_file_named(flag, Some(path), inputs)? {
-        Sink::File(p) => Ok(Some(p)),
-        Sink::Stdout => Err(usage(anyhow!("flag {flag} = -: expected a file"))),
-    }
+    checked_file(flag, path, inputs, "").map(Some)
 }
 
 /// The input files of a loaded problem

@@ -717,3 +717,41 @@ fn messages_name_what_was_given() {
     let index = fs::read_to_string(out.join("index.html")).expect("index");
     assert!(index.contains("<p>1 problem, 0 failed."), "{index}");
 }
+
+/// The review of 2026-12-18: a file flag that refuses `-` (`body --svg`,
+/// `flight --csv`, `flight --svg`) no longer offers it in its refusals; one
+/// that takes it (`window --out`) still does.
+#[test]
+fn a_flag_that_refuses_dash_does_not_offer_it() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let folder = dir.path();
+    for (args, flag) in [
+        (&["body", "--svg"][..], "--svg"),
+        (
+            &["flight", "problems/flight/beam-back-tuck.toml", "--csv"][..],
+            "--csv",
+        ),
+        (
+            &["flight", "problems/flight/beam-back-tuck.toml", "--svg"][..],
+            "--svg",
+        ),
+    ] {
+        let err = stderr_with(landing().args(args).arg(folder), 2);
+        assert!(
+            err.contains(&format!("flag {flag} = "))
+                && err.contains("is a folder; expected a regular file"),
+            "{args:?}: {err}"
+        );
+        assert!(!err.contains("or - for standard output"), "{args:?}: {err}");
+    }
+    let err = stderr_with(
+        landing()
+            .args(["window", "paper-single", "--omega-steps", "3", "--out"])
+            .arg(folder),
+        2,
+    );
+    assert!(
+        err.contains("expected a regular file (or - for standard output)"),
+        "{err}"
+    );
+}
