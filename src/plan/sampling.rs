@@ -410,11 +410,6 @@ pub fn significantly_better(a: &[bool], b: &[bool]) -> bool {
     better_by_pairs(a.iter().zip(b).map(|(&x, &y)| (x, y)))
 }
 
-/// [`significantly_better`] on outcomes.
-pub(super) fn outcomes_better(a: &[Outcome], b: &[Outcome]) -> bool {
-    better_by_pairs(a.iter().zip(b).map(|(x, y)| (x.sticks(), y.sticks())))
-}
-
 /// Standard errors of the paired difference by which a candidate must
 /// stick more often to count as better ([`significantly_better`]).
 pub(super) const MOVE_Z: f64 = 3.0;
@@ -429,6 +424,12 @@ fn better_by_pairs(pairs: impl Iterator<Item = (bool, bool)>) -> bool {
             _ => {}
         }
     }
+    better_by_counts(gain, loss)
+}
+
+/// McNemar's rule from the counts of discordant pairs: `gain` where the
+/// candidate sticks and the other falls, `loss` the reverse.
+pub(super) fn better_by_counts(gain: u64, loss: u64) -> bool {
     let diff = gain as f64 - loss as f64;
     diff > MOVE_Z * ((gain + loss) as f64).sqrt()
 }

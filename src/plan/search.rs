@@ -27,7 +27,7 @@ use argmin::core::{CostFunction, Error as ArgminError, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use rayon::prelude::*;
 
-use super::sampling::{outcomes_better, Configured, Perturbed, Samples, MOVE_Z};
+use super::sampling::{better_by_counts, Configured, Perturbed, Samples, MOVE_Z};
 use super::{Choice, Objective};
 use crate::model::Outcome;
 use crate::roots;
@@ -340,7 +340,8 @@ impl Perturbed<'_> {
                 return None;
             }
         }
-        outcomes_better(&out, best_out).then_some(out)
+        // The stages' counts cover all n samples: the move test is theirs.
+        better_by_counts(gain, loss).then_some(out)
     }
 
     /// The uncut window interval containing `c.θ0` at its configuration.
@@ -430,7 +431,8 @@ mod tests {
             .expect("one lean");
         let (best, best_out) = model.polish(start, start_out.clone(), &samples);
         assert_ne!(best, start, "the polish did not move");
-        assert!(outcomes_better(&best_out, &start_out));
+        let (gain, loss) = gain_loss(&best_out, &start_out);
+        assert!(better_by_counts(gain, loss), "gain {gain}, loss {loss}");
         let fresh = model.outcomes(best, &samples);
         let kept: Vec<bool> = best_out.iter().map(|o| o.sticks()).collect();
         assert_eq!(fresh, kept);
