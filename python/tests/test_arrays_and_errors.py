@@ -254,23 +254,37 @@ def longest_stall(call):
     return stall, time.perf_counter() - t0
 
 
+def sized_to_last(make, seconds=0.5):
+    """`make(k)` is a call whose work grows with `k`. Return the call at the
+    smallest power of two `k` whose run, timed alone, takes at least
+    `seconds` / 2 (at most k = 16: `windows` takes at most 10⁶ steps), so
+    that it lasts long enough to tell a released GIL from a held one however
+    fast the machine (a fixed 200 000-step band fell to 0.19 s on a fast one)."""
+    k = 1
+    while True:
+        call = make(k)
+        t0 = time.perf_counter()
+        call()
+        if time.perf_counter() - t0 >= 0.5 * seconds or k >= 16:
+            return call
+        k *= 2
+
+
 @pytest.mark.parametrize(
-    "call",
+    "make",
     [
-        lambda: DOUBLE.evaluate(np.linspace(-0.3, 0.1, 2_000_000), 10.0),
-        # 400 000 samples: a 100 000-sample plan now takes about 0.2 s,
-        # too short to tell on a quiet machine.
-        lambda: DOUBLE.plan(samples=400_000),
-        lambda: DOUBLE.windows(steps=200_000),
+        lambda k: lambda: DOUBLE.evaluate(np.linspace(-0.3, 0.1, 500_000 * k), 10.0),
+        lambda k: lambda: DOUBLE.plan(samples=100_000 * k),
+        lambda k: lambda: DOUBLE.windows(steps=50_000 * k),
     ],
     ids=["evaluate", "plan", "windows"],
 )
-def test_long_calls_release_the_gil(call):
+def test_long_calls_release_the_gil(make):
     # Holding the GIL, the call would stall this thread for (nearly) all of
     # its duration: Python switches threads only between bytecodes. With the
     # GIL released this thread runs throughout; its longest stall is then a
     # scheduler delay, well under half the call even on a loaded machine.
-    stall, seconds = longest_stall(call)
+    stall, seconds = longest_stall(sized_to_last(make))
     assert seconds > 0.2, "the call was too short to tell"
     assert stall < 0.5 * seconds, (stall, seconds)
 
