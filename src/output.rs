@@ -938,10 +938,11 @@ pub fn flight_plan_table(plan: &crate::plan::flight::FlightPlan) -> String {
     if plan.targets.is_empty() {
         let h = plan.angular_momentum_range_kg_m2_s;
         let ranged = h[0] != h[1] || plan.s_range.is_some_and(|r| r[0] != r[1]);
-        // With a ranged s or H only the search's grid of (s, H) was
-        // looked at: a band between its points is not ruled out.
+        // With a ranged s or H only the search's points of (s, H) were
+        // looked at: a band between two that miss on the same side is not
+        // ruled out.
         let why = if ranged {
-            "no opening window meets the open_s range at any (s, H) point of the search's grid (5 points per ranged variable; a narrower band between them is not ruled out)"
+            "no opening window meets the open_s range at any (s, H) point of the search (a grid of 5 points per ranged variable, and the band of H between neighbours one under- and one over-rotated; a band between two that miss on the same side is not ruled out)"
         } else {
             "the open_s range meets no opening window (no opening time in it sticks)"
         };

@@ -40,7 +40,11 @@
 //!    over `[tuck_duration_s, max(t_fall, open_hi)]` (`t_fall`: the CM
 //!    parabola's return to the floor), [`Flight::opening_window`]; its
 //!    intervals clipped to the `open_s` range give the candidates, one per
-//!    clipped interval at its centre.
+//!    clipped interval at its centre. Between neighbouring grid points
+//!    (same `s`) that both miss the `open_s` range, one under- and one
+//!    over-rotated at the range's middle, the middle of the band of `H`
+//!    where that nominal flight sticks is a point too
+//!    (`Model::band_between`; docs/model.md §11.10).
 //! 2. Every candidate is screened on the first `m = min(n, max(1000,
 //!    n/20))` samples; around the best grid point a 3 × 3 grid at half the
 //!    spacing (ranged variables only) is screened too.
@@ -80,8 +84,8 @@
 //! Every objective's optimum is reported, ranked by the chosen one, with the
 //! problem's own technique (nominal `open_s`, `s`, `H`) as the baseline. A
 //! target's `open_s` always lies in its opening window; when the `open_s`
-//! range meets no opening interval at any `(s, H)` point of the search's
-//! grid (5 per ranged variable) there is no target (the baseline still
+//! range meets no opening interval at any `(s, H)` point of the search
+//! (step 1) there is no target (the baseline still
 //! reports its stick probability and failure split).
 
 use std::sync::atomic::{AtomicU64, Ordering as AtomicOrdering};
@@ -96,8 +100,8 @@ use super::{Objective, PlanSettings, Samples};
 use crate::balance::BalanceRule;
 use crate::body::Shape;
 use crate::flight::{
-    Arrival, Fall, Flight, FlightError, LandingSettings, OpeningInterval, OpeningSearch, Takeoff,
-    TouchdownState, Verdict,
+    Arrival, Fall, Flight, FlightError, LandingSettings, OpeningInterval, OpeningSearch,
+    RotationError, Takeoff, TouchdownState, Verdict,
 };
 use crate::problem::{FlightUncertainty, Problem, ProblemFlight};
 use crate::stats;
@@ -233,6 +237,10 @@ struct Model<'p> {
 
 /// Samples per rayon task (a flight is ~2.5 µs).
 const CHUNK: usize = 256;
+
+/// Bisection steps of [`Model::band_between`], each halving an interval of
+/// `H`: 40 take a grid spacing below 10⁻¹⁰ of itself.
+const BAND_BISECTIONS: usize = 40;
 
 impl<'p> Model<'p> {
     fn new(
@@ -436,6 +444,70 @@ impl<'p> Model<'p> {
             .collect()
     }
 
+    /// How the nominal flight (no perturbation) at `(s, h)` opening at
+    /// `open` lands: `Ok(())` when it sticks, else its rotation error
+    /// (`Err(None)` when the side is unknown).
+    fn nominal_side(&self, s: Option<f64>, h: f64, open: f64) -> Result<(), Option<RotationError>> {
+        let Some(flight) = self.flight_of(s) else {
+            return Err(None);
+        };
+        let t = self.takeoff(h);
+        self.flown.fetch_add(1, AtomicOrdering::Relaxed);
+        let fl = flight.fly_and_land_unchecked(&t, open, &self.landing);
+        if fl.stuck() {
+            Ok(())
+        } else {
+            Err(fl.rotation_error(t.angular_momentum_kg_m2_s))
+        }
+    }
+
+    /// Between two angular momenta `ha`, `hb` whose nominal flights at `s`,
+    /// opening at the middle of the `open_s` range, are one under- and one
+    /// over-rotated: the middle of the band of `H` between them where that
+    /// flight sticks, found by bisection on the side (rotation grows with
+    /// `H`, so the side changes once between them); `None` when no sticking
+    /// `H` is met (docs/model.md §11.10).
+    fn band_between(&self, s: Option<f64>, ha: f64, hb: f64) -> Option<f64> {
+        let open = 0.5 * (self.open_range[0] + self.open_range[1]);
+        let side = |h: f64| self.nominal_side(s, h, open);
+        let (Err(Some(sa)), Err(Some(sb))) = (side(ha), side(hb)) else {
+            return None;
+        };
+        if sa == sb {
+            return None;
+        }
+        // Bisect until a sticking H is met: [a, b] keeps side `sa` at `a`.
+        let (mut a, mut b) = (ha, hb);
+        let mut inside = None;
+        for _ in 0..BAND_BISECTIONS {
+            let mid = 0.5 * (a + b);
+            match side(mid) {
+                Ok(()) => {
+                    inside = Some(mid);
+                    break;
+                }
+                Err(Some(x)) if x == sa => a = mid,
+                Err(Some(_)) => b = mid,
+                Err(None) => return None,
+            }
+        }
+        let inside = inside?;
+        // The band's two edges, each by bisection between a sticking H and
+        // a failing one.
+        let edge = |mut stuck: f64, mut failed: f64| {
+            for _ in 0..BAND_BISECTIONS {
+                let mid = 0.5 * (stuck + failed);
+                if side(mid).is_ok() {
+                    stuck = mid;
+                } else {
+                    failed = mid;
+                }
+            }
+            stuck
+        };
+        Some(0.5 * (edge(inside, a) + edge(inside, b)))
+    }
+
     /// The figures of `c` given its classes on all samples.
     fn target(&self, c: Choice, classes: &[SampleClass]) -> FlightTarget {
         let window = self.window(c.s, c.h);
@@ -595,6 +667,18 @@ fn plan_with(
         .flat_map(|&s| h_grid.iter().map(move |&h| (s, h)))
         .map(|(s, h)| make_point(s, h))
         .collect();
+    // A band of H narrower than the grid's spacing: between neighbouring
+    // grid points (same s) that both miss the open_s range, one under- and
+    // one over-rotated, the band's middle is a point too.
+    let mut banded = Vec::new();
+    for (pa, pb) in points.iter().zip(points.iter().skip(1)) {
+        if pa.s == pb.s && pa.clipped.is_empty() && pb.clipped.is_empty() {
+            if let Some(h) = model.band_between(pa.s, pa.h, pb.h) {
+                banded.push(make_point(pa.s, h));
+            }
+        }
+    }
+    points.extend(banded);
     // Screened count of each point's best interval centre: (point, interval, count).
     let screen_point = |p: &Point| -> Option<(usize, u64)> {
         p.clipped

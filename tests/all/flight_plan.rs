@@ -618,32 +618,78 @@ fn a_tie_in_sticks_goes_to_the_larger_opening_margin() {
     );
 }
 
-/// The same sweep: with `H` a range, "no target" claimed that no opening
-/// time in the `open_s` range sticks, though only the search's grid of `H`
-/// had been looked at (a band between its points held windows). The
-/// message now says what was searched.
-#[test]
-fn no_target_with_a_ranged_h_says_only_the_grid_was_searched() {
-    use crate::common::{edited, landing, stdout_ok};
+/// The floor double back with `H` a range, written out: `flight` there
+/// finds no opening in `open_s` [0.57, 0.67] at H = 70 nor at 77.5 (ran
+/// 2026-12-21), and the problem's own H = 73.3 was designed to open in the
+/// middle of that range (its comment: window 0.6133–0.6263 s).
+fn floor_double_back_ranged(h: &str) -> (tempfile::TempDir, std::path::PathBuf) {
+    use crate::common::edited;
     let text =
         std::fs::read_to_string("problems/flight/floor-double-back-tuck.toml").expect("committed");
     let text = edited(
         &text,
         &[(
             "angular_momentum_kg_m2_s = 73.3",
-            "angular_momentum_kg_m2_s = [60, 130]",
+            &format!("angular_momentum_kg_m2_s = {h}"),
         )],
     );
     let dir = tempfile::tempdir().expect("tempdir");
     let file = dir.path().join("ranged.toml");
     std::fs::write(&file, text).expect("write");
+    (dir, file)
+}
+
+/// The same sweep: with `H` ranged over [60, 130] the band of H whose
+/// openings meet the `open_s` range is about 4 kg m²/s wide, between the
+/// grid's 60 and 77.5 (under- and over-rotated there), and the plan said
+/// "no target". The band between them is now sought (docs/model.md
+/// §11.10, step 1): the stick target lies in it, its opening inside its
+/// window interval, and it sticks.
+#[test]
+fn a_band_of_h_narrower_than_the_grid_is_found() {
+    let (_dir, file) = floor_double_back_ranged("[60, 130]");
+    let problem = Problem::from_file(&file).expect("loads");
+    let mut settings = PlanSettings::new(problem.model.balance_rule);
+    settings.samples = 1000;
+    let plan = plan_flight(&problem, &settings).expect("a flight plan");
+    let stick = plan
+        .targets
+        .iter()
+        .find(|t| t.optimises == Some(Objective::StickProbability))
+        .expect("a stick target: the band is found");
+    let h = stick.angular_momentum_kg_m2_s;
+    assert!(h > 70.0 && h < 77.5, "H {h} outside the band");
+    let iv = stick.opening_interval.expect("in a window interval");
+    assert!(
+        iv.open_min_s <= stick.open_s && stick.open_s <= iv.open_max_s,
+        "open {} outside {iv:?}",
+        stick.open_s
+    );
+    assert!(
+        (0.57..=0.67).contains(&stick.open_s),
+        "open {}",
+        stick.open_s
+    );
+    assert!(stick.stick_probability > 0.0);
+}
+
+/// With `H` ranged over [60, 70], every point of the search is
+/// under-rotated: "no target" says that only the search's points were
+/// looked at (not "no opening time sticks"), and which band is not ruled
+/// out.
+#[test]
+fn no_target_with_a_ranged_h_says_what_was_searched() {
+    use crate::common::{landing, stdout_ok};
+    let (_dir, file) = floor_double_back_ranged("[60, 70]");
     let out = String::from_utf8(stdout_ok(
         landing().arg("plan").arg(&file).args(["--samples", "1000"]),
     ))
     .expect("utf-8");
     assert!(out.contains("no target: "), "{out}");
     assert!(
-        out.contains("search's grid") && !out.contains("no opening time in it sticks"),
+        out.contains("point of the search")
+            && out.contains("miss on the same side is not ruled out")
+            && !out.contains("no opening time in it sticks"),
         "{out}"
     );
 }
