@@ -151,16 +151,25 @@ fn table(s: &FlightSummary) -> String {
                 ))
             );
         }
-        (None, Some(n)) => {
-            let _ = writeln!(
-                out,
-                "no landing: {} at {:.4} s (lean {:+.4} rad, phase {:?})",
-                n.reason.as_str().replace('_', " "),
-                n.time_s,
-                n.lean_rad,
-                n.phase
-            );
-        }
+        (None, Some(n)) => match s.floor_contact_s {
+            Some(contact) => {
+                let _ = writeln!(
+                    out,
+                    "no landing: the ankle reached the floor at {contact:.4} s, before the last half-turn (which would begin at {:.4} s, lean {:+.4} rad)",
+                    n.time_s, n.lean_rad
+                );
+            }
+            None => {
+                let _ = writeln!(
+                    out,
+                    "no landing: {} at {:.4} s (lean {:+.4} rad, phase {:?})",
+                    n.reason.as_str().replace('_', " "),
+                    n.time_s,
+                    n.lean_rad,
+                    n.phase
+                );
+            }
+        },
         (None, None) => {}
     }
     let q = &s.opening_search;

@@ -60,10 +60,8 @@ pub fn flight_svg(
     title: &str,
 ) -> String {
     let arrival = flight.fly_unchecked(takeoff, open_s);
-    let (end_s, landed) = match arrival {
-        Arrival::Touchdown(t) => (t.time_s, true),
-        Arrival::NoLanding(n) => (n.time_s, false),
-    };
+    let landed = matches!(arrival, Arrival::Touchdown(_));
+    let end_s = flight.end_s(takeoff, open_s);
     let step = if every_s.is_finite() && every_s > 0.0 {
         every_s
     } else {

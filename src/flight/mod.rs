@@ -292,6 +292,10 @@ pub enum Phase {
     Landing,
 }
 
+/// Scan step of [`Flight::floor_contact_s`] (s): a tenth of the 50 ms
+/// or so an ankle coming down at 5 m/s takes to pass 0.25 m.
+pub const FLOOR_SCAN_STEP_S: f64 = 0.005;
+
 /// Why a flight does not end in a landing the landing model can take.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -1109,6 +1113,51 @@ impl Flight {
             icm_kg_m2: e.icm_kg_m2,
             ankle_m: [cm[0] + co * d[0] - s * d[1], cm[1] + s * d[0] + co * d[1]],
             phase: Self::phase(self.piece_at(&c, t)),
+        }
+    }
+
+    /// When the ankle first comes down to its standing height above the
+    /// floor after take-off, at or before `before_s`, having been above it
+    /// (s after take-off); `None` if it stays above. For a flight that hits
+    /// the floor before its last half-turn
+    /// ([`NoLandingReason::FloorBeforeLastHalfTurn`]), whose no-landing
+    /// time is when that half-turn begins, this is when the body reached
+    /// the floor. The ankle height is scanned every
+    /// [`FLOOR_SCAN_STEP_S`] and the first crossing refined by Brent's
+    /// method to 1e-12 s (a dip below the floor and back within one step is
+    /// not seen).
+    pub fn floor_contact_s(&self, takeoff: &Takeoff, open_s: f64, before_s: f64) -> Option<f64> {
+        if !(before_s.is_finite() && before_s > 0.0) {
+            return None;
+        }
+        let stand = self.body.ankle_height_m();
+        let gap = |t: f64| self.state_at(takeoff, open_s, t).ankle_m[1] - stand;
+        let steps = (before_s / FLOOR_SCAN_STEP_S).ceil() as usize;
+        let (mut above, mut prev) = (false, 0.0);
+        for k in 1..=steps {
+            let t = (k as f64 * FLOOR_SCAN_STEP_S).min(before_s);
+            if gap(t) > 0.0 {
+                above = true;
+            } else if above {
+                return Some(crate::roots::brent(gap, prev, t, 1e-12).unwrap_or(t));
+            }
+            prev = t;
+        }
+        None
+    }
+
+    /// When the flight of `takeoff` opening at `open_s` ends: its
+    /// touchdown; for a body that hits the floor before its last half-turn,
+    /// when it reached the floor ([`Flight::floor_contact_s`]); else the
+    /// time of its non-landing. The trajectory and the stick-figure strip
+    /// end there.
+    pub fn end_s(&self, takeoff: &Takeoff, open_s: f64) -> f64 {
+        match self.fly_unchecked(takeoff, open_s) {
+            Arrival::Touchdown(t) => t.time_s,
+            Arrival::NoLanding(n) if n.reason == NoLandingReason::FloorBeforeLastHalfTurn => self
+                .floor_contact_s(takeoff, open_s, n.time_s)
+                .unwrap_or(n.time_s),
+            Arrival::NoLanding(n) => n.time_s,
         }
     }
 

@@ -23,8 +23,8 @@ use serde::Serialize;
 use thiserror::Error;
 
 use super::{
-    Arrival, Flight, FlightError, LandingOutcome, LandingSettings, NoLanding, OpeningSearch,
-    RotationError, Takeoff, TouchdownState, TrajectorySample, Verdict,
+    Arrival, Flight, FlightError, LandingOutcome, LandingSettings, NoLanding, NoLandingReason,
+    OpeningSearch, RotationError, Takeoff, TouchdownState, TrajectorySample, Verdict,
 };
 use crate::problem::Problem;
 use crate::window::Interval;
@@ -135,6 +135,11 @@ pub struct FlightSummary {
     pub touchdown: Option<TouchdownState>,
     /// Why the flight is not a landing, or `null`.
     pub no_landing: Option<NoLanding>,
+    /// For a flight that hits the floor before its last half-turn (whose
+    /// `no_landing.time_s` is when that half-turn would begin), when the
+    /// ankle came down to the floor (s after take-off,
+    /// [`Flight::floor_contact_s`]); `null` otherwise.
+    pub floor_contact_s: Option<f64>,
     /// Whether the landing sticks (false when not a landing).
     pub balanced: bool,
     /// Balance margin (J); `null` when not a landing or the impact has no
@@ -289,6 +294,12 @@ impl FlightRun {
             verdict,
             touchdown,
             no_landing,
+            floor_contact_s: no_landing
+                .filter(|n| n.reason == NoLandingReason::FloorBeforeLastHalfTurn)
+                .and_then(|n| {
+                    self.flight
+                        .floor_contact_s(&self.takeoff, self.open_s, n.time_s)
+                }),
             balanced: fl.stuck(),
             margin_j: margin.is_finite().then_some(margin),
             rotation_error: fl.rotation_error(self.takeoff.angular_momentum_kg_m2_s),
@@ -308,12 +319,11 @@ impl FlightRun {
         })
     }
 
-    /// When the flight ends: the touchdown, or the time of a non-landing.
+    /// When the flight ends ([`Flight::end_s`]): the touchdown; the floor
+    /// contact of a body that hits the floor before its last half-turn;
+    /// else the time of the non-landing.
     pub fn end_s(&self) -> f64 {
-        match self.flight.fly_unchecked(&self.takeoff, self.open_s) {
-            Arrival::Touchdown(t) => t.time_s,
-            Arrival::NoLanding(n) => n.time_s,
-        }
+        self.flight.end_s(&self.takeoff, self.open_s)
     }
 
     /// The trajectory every [`TRAJECTORY_STEP_S`] from take-off to

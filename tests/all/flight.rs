@@ -537,6 +537,92 @@ fn forward_somersault_is_the_mirror_of_a_backward_one() {
     }
 }
 
+/// A body that hits the floor before its last half-turn: the example
+/// flown with 5 somersaults instead of 2. Its no-landing time is when the
+/// last half-turn would begin (3.32 s, 4.5 turns on), and the trajectory
+/// and the strip went on to it, the CM 37 m below the floor. The flight now
+/// ends where the ankle first came down to the floor. Up to then the body
+/// moves exactly as in the 2-somersault flight (the count only names the
+/// half-turn that counts), so that moment is the 2-somersault touchdown;
+/// both are roots to 1e-12 s found by different scans, hence 1e-9 s.
+#[test]
+fn a_body_that_hits_the_floor_early_ends_its_flight_there() {
+    let (f, two, open) = example("floor-double-back-tuck");
+    let five = Takeoff {
+        somersaults: 5,
+        ..two
+    };
+    let Arrival::NoLanding(n) = f.fly(&five, open).expect("valid") else {
+        panic!("5 somersaults cannot land");
+    };
+    assert_eq!(n.reason, NoLandingReason::FloorBeforeLastHalfTurn);
+    let landed = touchdown(f.fly(&two, open).expect("valid"));
+    let contact = f
+        .floor_contact_s(&five, open, n.time_s)
+        .expect("the ankle comes down");
+    assert_abs_diff_eq!(contact, landed.time_s, epsilon = 1e-9);
+    assert!(contact < n.time_s - 1.0, "{contact} vs {}", n.time_s);
+    assert_eq!(f.end_s(&five, open), contact);
+    let path = f.trajectory(&five, open, 0.01, f.end_s(&five, open));
+    let last = path.last().expect("samples");
+    assert_eq!(last.time_s, contact);
+    assert!(
+        path.iter().all(|p| p.cm_y_m > 0.5),
+        "the CM goes down to {}",
+        path.iter().map(|p| p.cm_y_m).fold(f64::INFINITY, f64::min)
+    );
+    // A landing's flight ends at its touchdown.
+    assert_eq!(f.end_s(&two, open), landed.time_s);
+}
+
+/// The same through `landing flight`: the JSON's `floor_contact_s`, the
+/// table's sentence and the CSV's last row.
+#[test]
+fn flight_reports_the_floor_contact_of_an_early_floor() {
+    use crate::common::{edited, landing, stdout_ok};
+    let text =
+        std::fs::read_to_string("problems/flight/floor-double-back-tuck.toml").expect("committed");
+    let text = edited(&text, &[("somersaults = 2", "somersaults = 5")]);
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("five.toml");
+    std::fs::write(&file, text).expect("write");
+    let csv = dir.path().join("path.csv");
+    let json: serde_json::Value = serde_json::from_slice(&stdout_ok(
+        landing()
+            .arg("flight")
+            .arg(&file)
+            .args(["--format", "json", "--csv"])
+            .arg(&csv),
+    ))
+    .expect("json");
+    let contact = json["floor_contact_s"].as_f64().expect("a floor contact");
+    let begins = json["no_landing"]["time_s"].as_f64().expect("a time");
+    assert!(contact > 0.9 && contact < 1.0 && begins > 3.0, "{json}");
+    let rows = std::fs::read_to_string(&csv).expect("csv");
+    let last = rows.lines().last().expect("rows");
+    let t: f64 = last
+        .split(',')
+        .next()
+        .expect("time")
+        .parse()
+        .expect("number");
+    assert_eq!(t, contact);
+    let table = String::from_utf8(stdout_ok(landing().arg("flight").arg(&file))).expect("utf-8");
+    assert!(
+        table.contains("the ankle reached the floor at 0.9645 s, before the last half-turn"),
+        "{table}"
+    );
+    // A flight problem with no early floor has none.
+    let json: serde_json::Value = serde_json::from_slice(&stdout_ok(
+        landing()
+            .arg("flight")
+            .arg("problems/flight/floor-double-back-tuck.toml")
+            .args(["--format", "json"]),
+    ))
+    .expect("json");
+    assert!(json["floor_contact_s"].is_null(), "{json}");
+}
+
 /// Flights that are not landings are outcomes with their reasons.
 #[test]
 fn non_landings_are_outcomes_with_reasons() {
