@@ -129,16 +129,12 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> io::Result<()> {
 }
 
 /// The text of a problem file, only if it is a regular file (checked before
-/// opening, so a FIFO never blocks); the message names the file:
-/// `FILE: not a regular file` or `FILE: cannot read the file: REASON`.
+/// opening, so a FIFO never blocks), as [`crate::problem::read_text`] reads
+/// it (its size bound, the byte offset of invalid UTF-8); the message names
+/// the file: `FILE: not a regular file but …` or `FILE: cannot read the
+/// file: REASON`.
 pub fn read_regular(path: &Path) -> Result<String, String> {
-    let file = path.display();
-    match fs::metadata(path) {
-        Ok(m) if m.is_file() => {}
-        Ok(_) => return Err(format!("{file}: not a regular file")),
-        Err(e) => return Err(format!("{file}: cannot read the file: {e}")),
-    }
-    fs::read_to_string(path).map_err(|e| format!("{file}: cannot read the file: {e}"))
+    crate::problem::read_text(path).map_err(|e| e.to_string())
 }
 
 /// Whether `a` and `b` are one existing file, under any names: the same

@@ -538,10 +538,10 @@ pub fn plan_table(plan: &crate::plan::Plan, inertia_max_kg_m2: f64) -> String {
     if let Some(b) = &plan.baseline {
         let _ = writeln!(
             s,
-            "baseline (the paper's conclusion: window centre at the largest Icm): stick {:.2} %; the plan gains {:+.2} points, margin {:+.2}°.",
+            "baseline (the paper's conclusion: window centre at the largest Icm): stick {:.2} %; the plan gains {} points, margin {}°.",
             100.0 * b.stick_probability,
-            100.0 * (best.stick_probability - b.stick_probability),
-            (best.margin_rad - b.margin_rad).to_degrees()
+            crate::fmt::signed(100.0 * (best.stick_probability - b.stick_probability), 2),
+            crate::fmt::signed((best.margin_rad - b.margin_rad).to_degrees(), 2)
         );
     }
     if let (Some(first), Some(last)) = (plan.pareto.first(), plan.pareto.last()) {
@@ -1045,10 +1045,10 @@ pub fn flight_plan_table(plan: &crate::plan::flight::FlightPlan) -> String {
         let b = &plan.baseline;
         let _ = writeln!(
             s,
-            "baseline (the problem's own technique, open_s {:.4} s): stick {:.2} %; the plan gains {:+.2} points.",
+            "baseline (the problem's own technique, open_s {:.4} s): stick {:.2} %; the plan gains {} points.",
             b.open_s,
             100.0 * b.stick_probability,
-            100.0 * (best.stick_probability - b.stick_probability)
+            crate::fmt::signed(100.0 * (best.stick_probability - b.stick_probability), 2)
         );
     }
     s

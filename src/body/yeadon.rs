@@ -139,6 +139,14 @@ pub struct YeadonMeasurements {
     values_m: [f64; 95],
 }
 
+/// The `measurementconversionfactor`s allowed (metres per unit): from
+/// tenths of a millimetre to metres.
+const CONVERSION_FACTOR: std::ops::RangeInclusive<f64> = 1e-4..=1.0;
+
+/// The longest measurement allowed once converted (m): no length,
+/// perimeter or width of a human body comes near it.
+const MEASUREMENT_MAX_M: f64 = 3.0;
+
 fn index_of(name: &str) -> Option<usize> {
     MEASUREMENT_NAMES.iter().position(|n| *n == name)
 }
@@ -146,8 +154,9 @@ fn index_of(name: &str) -> Option<usize> {
 impl YeadonMeasurements {
     /// Parses a measurement file's text. `file_label` names the file in
     /// errors. Lines are `key: value` (or `key = value`); `#` starts a
-    /// comment. Required: `measurementconversionfactor` (finite, > 0: metres
-    /// per unit of the file) and all 95 measurements (finite, > 0); optional:
+    /// comment. Required: `measurementconversionfactor` (metres per unit of
+    /// the file, in [1e-4, 1]) and all 95 measurements (finite, > 0, at most
+    /// 3 m once converted); optional:
     /// `totalmass` (kg; used only when > 0, module docs). Unknown and
     /// repeated keys are errors.
     pub fn from_text(text: &str, file_label: &str) -> Result<Self, BodyError> {
@@ -206,12 +215,11 @@ impl YeadonMeasurements {
             if !value.is_finite() {
                 return Err(bad("a finite number"));
             }
+            if key == "measurementconversionfactor" && !CONVERSION_FACTOR.contains(&value) {
+                return Err(bad("metres per unit of the file, in [0.0001, 1] (1 for metres, 0.01 for centimetres, 0.001 for millimetres)"));
+            }
             if key != "totalmass" && value <= 0.0 {
-                return Err(bad(if key == "measurementconversionfactor" {
-                    "a positive number of metres per unit of the file (1 for metres, 0.01 for centimetres)"
-                } else {
-                    "a positive length"
-                }));
+                return Err(bad("a positive length"));
             }
             *slot = Some(value);
         }
@@ -228,6 +236,14 @@ impl YeadonMeasurements {
                 allowed: "all 95 of Yeadon's measurements are required",
             })?;
             values_m[k] = value * conversion_factor;
+            if values_m[k] > MEASUREMENT_MAX_M {
+                return Err(BodyError::BadValue {
+                    file: file(),
+                    key: MEASUREMENT_NAMES[k].to_owned(),
+                    value,
+                    allowed: "a length of at most 3 m once multiplied by measurementconversionfactor (no length, perimeter or width of a human body is longer)",
+                });
+            }
         }
         Ok(YeadonMeasurements {
             file: file_label.to_owned(),
@@ -791,15 +807,17 @@ mod tests {
 
     #[test]
     fn limbs_are_averaged_with_their_partner() {
-        let mut text = String::from("measurementconversionfactor: 1\n");
+        // Units of 1/32 m (exact in binary, so the averages are exact), the
+        // largest value 95/32 m inside the 3 m bound.
+        let mut text = String::from("measurementconversionfactor: 0.03125\n");
         for (k, name) in MEASUREMENT_NAMES.iter().enumerate() {
             text.push_str(&format!("{name}: {}\n", 1.0 + k as f64));
         }
         let m = YeadonMeasurements::from_text(&text, "t").expect("valid");
         // La2L is index 21, Lb2L index 39; Lj1L 57, Lk1L 76; Ls1L 0.
-        assert_eq!(m.sym("La2L"), 0.5 * (22.0 + 40.0));
-        assert_eq!(m.sym("Lj1L"), 0.5 * (58.0 + 77.0));
-        assert_eq!(m.sym("Ls1L"), 1.0);
+        assert_eq!(m.sym("La2L"), 0.5 * (22.0 + 40.0) / 32.0);
+        assert_eq!(m.sym("Lj1L"), 0.5 * (58.0 + 77.0) / 32.0);
+        assert_eq!(m.sym("Ls1L"), 1.0 / 32.0);
     }
 
     #[test]

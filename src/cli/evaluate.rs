@@ -17,10 +17,10 @@ pub struct Args {
     #[arg(default_value = "paper-double")]
     problem: String,
     /// Pre-impact lean θ0 (rad, positive backward), |θ0| < π/2.
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::flags::finite)]
     theta0: f64,
     /// Pre-impact angular velocity ω0 (rad/s), in [H/Imax, H/Imin].
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::flags::finite)]
     omega0: f64,
     /// Balance rule (default: the problem's `model.balance_rule`).
     #[arg(long, value_enum)]

@@ -10,6 +10,22 @@ use landing::{BalanceRule, Problem};
 
 use super::failure::{usage, Failure};
 
+/// A number flag's value parser: a finite number, the text echoed as typed
+/// when it is not (`1e400` reads as ∞; `nan`, `inf`).
+pub fn finite(text: &str) -> Result<f64, String> {
+    let x: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("expected a number, found `{text}`"))?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!(
+            "expected a finite number, found `{text}` (reads as {x})"
+        ))
+    }
+}
+
 /// Planner settings shared by plan, compare and report.
 #[derive(Debug, Args)]
 pub struct PlannerFlags {

@@ -25,7 +25,7 @@ pub struct Args {
     problem: String,
     /// Opening time (s after take-off) to fly instead of the problem's
     /// nominal `open_s`; not before the tuck is complete.
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::flags::finite)]
     open_s: Option<f64>,
     /// Output format: table (default) or json.
     #[arg(long, value_enum)]

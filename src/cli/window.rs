@@ -24,7 +24,7 @@ pub struct Args {
     #[arg(long, default_value_t = 101, allow_hyphen_values = true)]
     omega_steps: usize,
     /// One ω0 (rad/s) instead of the range; in [H/Imax, H/Imin].
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::flags::finite)]
     omega0: Option<f64>,
     /// Balance rule (default: the problem's `model.balance_rule`).
     #[arg(long, value_enum)]

@@ -42,12 +42,15 @@ pub enum ProblemError {
     /// The path exists but is not a regular file (a directory, FIFO,
     /// device or socket): it is refused before it is opened, since reading
     /// a FIFO or a device can block forever.
-    #[error("{file}: not a regular file but {kind}: expected a problem file (TOML)")]
+    #[error("{file}: not a regular file but {kind}: expected {expected}")]
     NotAFile {
         /// The path.
         file: String,
         /// What it is instead, e.g. "a directory", "a FIFO (named pipe)".
         kind: String,
+        /// What the file should be: "a problem file (TOML)", "a Yeadon
+        /// measurement file".
+        expected: &'static str,
     },
     /// Neither an existing file nor the name of a built-in problem.
     #[error("{file}: neither a problem file nor a built-in problem (no such file; the built-ins are {builtins})")]
@@ -589,6 +592,12 @@ pub const BUILTIN: [(&str, &str); 7] = [
 /// The file type is checked again on the opened file. For callers that need
 /// the text as well as the problem (`report` shows it).
 pub fn read_text(path: &Path) -> Result<String, ProblemError> {
+    read_text_of(path, "a problem file (TOML)")
+}
+
+/// [`read_text`] of a file that should be `expected` (named in the
+/// refusal of a non-regular file, e.g. "a Yeadon measurement file").
+pub(crate) fn read_text_of(path: &Path, expected: &'static str) -> Result<String, ProblemError> {
     use std::io::Read;
     let file = path.display().to_string();
     let read_err = |e: std::io::Error| ProblemError::Read {
@@ -598,6 +607,7 @@ pub fn read_text(path: &Path) -> Result<String, ProblemError> {
     let not_a_file = |t: std::fs::FileType| ProblemError::NotAFile {
         file: file.clone(),
         kind: file_kind(t).to_string(),
+        expected,
     };
     let meta = std::fs::metadata(path).map_err(read_err)?;
     if !meta.is_file() {
@@ -616,7 +626,7 @@ pub fn read_text(path: &Path) -> Result<String, ProblemError> {
         return Err(ProblemError::Read {
             file: file.clone(),
             reason: format!(
-                "larger than {} bytes, too large for a problem file",
+                "larger than {} bytes, too large for {expected}",
                 limits::FILE_MAX_BYTES
             ),
         });

@@ -107,7 +107,8 @@ fn show(v: &Value) -> String {
     out
 }
 
-/// ` (line L, column C)` of the error's start, counted in characters.
+/// `` (line L, column C: `TEXT`)`` of the error's start, counted in characters,
+/// with the text of that line (escaped, cut).
 fn span_hint(text: &str, span: Option<std::ops::Range<usize>>) -> String {
     let Some(s) = span else {
         return String::new();
@@ -119,8 +120,20 @@ fn span_hint(text: &str, span: Option<std::ops::Range<usize>>) -> String {
     let before = &text[..start];
     let line = before.matches('\n').count() + 1;
     let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    format!(" (line {line}, column {column})")
+    // The line itself, which names the key the parser's message may not
+    // (a duplicate table, an integer too large for TOML).
+    let from = before.rfind('\n').map_or(0, |k| k + 1);
+    let to = text[start..].find('\n').map_or(text.len(), |k| start + k);
+    let shown = cut(text[from..to].trim(), LINE_MAX_CHARS);
+    if shown.is_empty() {
+        format!(" (line {line}, column {column})")
+    } else {
+        format!(" (line {line}, column {column}: `{shown}`)")
+    }
 }
+
+/// Longest line quoted in a TOML syntax error (characters).
+const LINE_MAX_CHARS: usize = 80;
 
 /// Reads keys out of a parsed table, turning every defect into a
 /// [`ProblemError`] that names `file` and the dotted key.
@@ -1017,13 +1030,14 @@ impl Reader<'_> {
                     };
                 let path = super::measurements_path(std::path::Path::new(self.file), given);
                 let shown = show(&t["measurements"]);
-                let text = super::read_text(&path).map_err(|e| {
-                    self.invalid(
-                        "body.measurements",
-                        shown.clone(),
-                        &format!("{file_rule}: {e}"),
-                    )
-                })?;
+                let text =
+                    super::read_text_of(&path, "a Yeadon measurement file").map_err(|e| {
+                        self.invalid(
+                            "body.measurements",
+                            shown.clone(),
+                            &format!("{file_rule}: {e}"),
+                        )
+                    })?;
                 let m = YeadonMeasurements::from_text(&text, &path.display().to_string())
                     .map_err(|e| body_err("body.measurements", shown.clone(), e))?;
                 let body = Body::yeadon_with(&m, formulas)

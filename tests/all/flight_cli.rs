@@ -894,7 +894,10 @@ fn flight_bad_inputs_exit_2_without_output_files() {
     );
     none_written();
     let e = stderr_with(&mut outputs(&[&file, "--open-s", "NaN"]), 2);
-    assert!(e.contains("flag --open-s"), "{e}");
+    assert!(
+        e.contains("'--open-s <OPEN_S>'") && e.contains("expected a finite number, found `NaN`"),
+        "{e}"
+    );
     none_written();
     // A problem without a flight.
     let e = stderr_with(&mut outputs(&["paper-double"]), 2);

@@ -755,3 +755,149 @@ fn a_flag_that_refuses_dash_does_not_offer_it() {
         "{err}"
     );
 }
+
+/// A Yeadon problem in a temporary folder whose measurement file is
+/// `measured` (the committed gymnast-f160 file edited), for `landing body`.
+fn yeadon_with(measured: impl FnOnce(&str) -> String) -> (tempfile::TempDir, std::path::PathBuf) {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let bodies = Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/bodies");
+    let problem = fs::read_to_string(bodies.join("yeadon-gymnast-f160.toml")).expect("read");
+    let text = fs::read_to_string(bodies.join("gymnast-f160.txt")).expect("read");
+    let path = dir.path().join("yeadon-gymnast-f160.toml");
+    fs::write(&path, problem).expect("write");
+    fs::write(dir.path().join("gymnast-f160.txt"), measured(&text)).expect("write");
+    (dir, path)
+}
+
+/// Issue 7 §1 (9), the sweep's leftovers of 2026-12-18: a huge measurement
+/// is refused at its own key (it made `Ls1L` 1e298 m and blamed `Ls2L` for
+/// not lying beyond it), and a conversion factor of 1e-300 is refused at
+/// its key (it made a body of "NaN kg").
+#[test]
+fn yeadon_values_out_of_any_body_are_refused_at_their_key() {
+    let (_dir, path) = yeadon_with(|t| edited(t, &[("Ls1L: 12.0", "Ls1L: 1e300")]));
+    let err = stderr_with(landing().arg("body").arg(&path), 2);
+    assert!(
+        err.contains("`Ls1L` = 1e300: expected a length of at most 3 m") && !err.contains("Ls2L"),
+        "{err}"
+    );
+    let (_dir, path) = yeadon_with(|t| {
+        edited(
+            t,
+            &[(
+                "measurementconversionfactor: 0.01",
+                "measurementconversionfactor: 1e-300",
+            )],
+        )
+    });
+    let err = stderr_with(landing().arg("body").arg(&path), 2);
+    assert!(
+        err.contains("`measurementconversionfactor` = 1e-300: expected metres per unit of the file, in [0.0001, 1]")
+            && !err.contains("NaN"),
+        "{err}"
+    );
+}
+
+/// A measurement file that is a folder or a FIFO is refused as a
+/// measurement file, not as a "problem file (TOML)".
+#[test]
+fn a_measurement_path_that_is_not_a_file_is_called_a_measurement_file() {
+    let (dir, path) = yeadon_with(|t| t.to_string());
+    let measured = dir.path().join("gymnast-f160.txt");
+    fs::remove_file(&measured).expect("remove");
+    fs::create_dir(&measured).expect("mkdir");
+    let err = stderr_with(landing().arg("body").arg(&path), 2);
+    assert!(
+        err.contains("not a regular file but a directory: expected a Yeadon measurement file")
+            && !err.contains("problem file (TOML)"),
+        "{err}"
+    );
+}
+
+/// TOML syntax errors quote their line, which names the key the parser's
+/// message does not: a table given twice, an integer too large for TOML.
+#[test]
+fn toml_syntax_errors_quote_the_line() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let twice = dir.path().join("twice.toml");
+    fs::write(&twice, format!("{DOUBLE}\n[dismount]\nvx0_m_s = 1\n")).expect("write");
+    let err = stderr_with(
+        landing()
+            .arg("evaluate")
+            .arg(&twice)
+            .args(["--theta0", "0", "--omega0", "10"]),
+        2,
+    );
+    assert!(
+        err.contains("duplicate key") && err.contains(": `[dismount]`)"),
+        "{err}"
+    );
+    let flights = Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/flight");
+    let text = fs::read_to_string(flights.join("floor-double-back-tuck.toml")).expect("read");
+    let huge = dir.path().join("huge.toml");
+    fs::write(
+        &huge,
+        edited(
+            &text,
+            &[("somersaults = 2", "somersaults = 99999999999999999999")],
+        ),
+    )
+    .expect("write");
+    let err = stderr_with(landing().arg("flight").arg(&huge), 2);
+    assert!(
+        err.contains("`somersaults = 99999999999999999999`"),
+        "{err}"
+    );
+}
+
+/// A number flag that reads as ±∞ or NaN is refused as typed: `--open-s
+/// 1e400` was echoed as `inf`.
+#[test]
+fn a_number_flag_that_is_not_finite_is_refused_as_typed() {
+    for (args, flag, typed) in [
+        (&["flight", "--open-s", "1e400"][..], "--open-s", "1e400"),
+        (
+            &["evaluate", "--theta0", "1e400", "--omega0", "10"][..],
+            "--theta0",
+            "1e400",
+        ),
+        (
+            &["evaluate", "--theta0", "0", "--omega0", "nan"][..],
+            "--omega0",
+            "nan",
+        ),
+        (&["window", "--omega0", "-inf"][..], "--omega0", "-inf"),
+    ] {
+        let err = stderr_with(landing().args(args), 2);
+        assert!(
+            err.contains(&format!("for '{flag} "))
+                && err.contains(&format!("expected a finite number, found `{typed}`"))
+                && !err.contains("= inf"),
+            "{args:?}: {err}"
+        );
+    }
+}
+
+/// A report input that is not UTF-8 says where (its error row gave no byte
+/// offset, though `plan` did).
+#[test]
+fn report_names_the_offset_of_invalid_utf8() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let input = dir.path().join("in");
+    fs::create_dir(&input).expect("mkdir");
+    fs::write(input.join("x.toml"), b"name = \"\xff\"\n").expect("write");
+    let out = dir.path().join("out");
+    landing()
+        .arg("report")
+        .arg(&input)
+        .arg("--out")
+        .arg(&out)
+        .args(["--samples", "100"])
+        .assert()
+        .code(1);
+    let summary = fs::read_to_string(out.join("summary.csv")).expect("summary");
+    assert!(
+        summary.contains("not UTF-8 text (invalid byte at offset 8)"),
+        "{summary}"
+    );
+}
