@@ -7,14 +7,16 @@
 //! (eqs. 4–5), joined in [`model`] → [`window`] (Fig. 4 landing windows) →
 //! [`plan`] (robust landing targets) → [`compare`], [`html`] and
 //! [`reproduce`] (Figs. 3–9 and the report). [`flight`] flies a body from
-//! take-off to touchdown (library only so far). The frame, the signs and the
-//! corrected equations are those of `docs/model.md`.
+//! take-off to touchdown, and [`plan::flight`] plans in the gymnast's own
+//! controls (when to open, which landing shape). The frame, the signs and
+//! the corrected equations are those of `docs/model.md`.
 //!
 //! The library writes files only through [`files`] (whole files, by rename)
 //! and reads only regular problem files, and
 //! depends on no command-line crate: `cargo build --lib
-//! --no-default-features` builds it without clap, indicatif and anyhow (the
-//! `cli` feature, on by default, adds the `landing` binary).
+//! --no-default-features` builds it without clap and indicatif, and without
+//! depending on anyhow itself (argmin still pulls anyhow in; the `cli`
+//! feature, on by default, adds the `landing` binary).
 
 #![warn(missing_docs)]
 

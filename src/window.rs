@@ -224,6 +224,16 @@ impl Interval {
     }
 }
 
+/// The widest uncut interval of `intervals` (the last of equal widths);
+/// `None` when every interval is cut or there is none. The paper's
+/// recommendation aims at its centre (docs/model.md §6.9).
+pub fn widest_uncut(intervals: &[Interval]) -> Option<&Interval> {
+    intervals
+        .iter()
+        .filter(|iv| !iv.is_cut())
+        .max_by(|a, b| a.width_rad().total_cmp(&b.width_rad()))
+}
+
 /// The landing window at one `ω0`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Window {

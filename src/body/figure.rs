@@ -139,8 +139,8 @@ pub fn shapes_svg(body: &Body, shapes: &[(&str, Shape)]) -> String {
     const GAP_M: f64 = 0.25;
     let poses: Vec<Pose> = shapes.iter().map(|(_, s)| body.pose(s)).collect();
     let boxes: Vec<[f64; 4]> = poses.iter().map(bounds).collect();
-    let y_top = boxes.iter().map(|b| b[3]).fold(f64::NEG_INFINITY, f64::max);
-    let y_bottom = boxes.iter().map(|b| b[1]).fold(f64::INFINITY, f64::min);
+    // Each box's bottom lies below its top: the span of both is the shapes'.
+    let (y_bottom, y_top) = crate::plot::span(boxes.iter().flat_map(|b| [b[1], b[3]]));
     let width_m: f64 = boxes.iter().map(|b| b[2] - b[0] + GAP_M).sum::<f64>() - GAP_M;
     let label_px = 24.0;
     let mut out = String::new();

@@ -36,7 +36,7 @@
 //! figures ([`compare_targets`]), so no target scores below another on the
 //! objective it optimises. Only leans inside a window interval whose ends
 //! are both balance edges are candidates: an interval cut by the `θ0`
-//! search bound ([`Interval::is_cut`]) is never recommended, nor used for
+//! search bound ([`window::Interval::is_cut`]) is never recommended, nor used for
 //! the baseline or the Pareto front (a problem whose only windows are cut
 //! has no target).
 
@@ -56,7 +56,7 @@ use crate::balance::BalanceRule;
 use crate::model::Outcome;
 use crate::problem::{Problem, Uncertainty};
 use crate::stats;
-use crate::window::{self, Interval, WindowSettings};
+use crate::window::{self, widest_uncut, WindowSettings};
 
 pub use failure::FailureSplit;
 use failure::Tally;
@@ -624,14 +624,6 @@ pub fn plan(problem: &Problem, settings: &PlanSettings) -> Plan {
         baseline,
         pareto,
     }
-}
-
-/// The widest uncut interval of a window.
-fn widest_uncut(intervals: &[Interval]) -> Option<&Interval> {
-    intervals
-        .iter()
-        .filter(|iv| !iv.is_cut())
-        .max_by(|a, b| a.width_rad().total_cmp(&b.width_rad()))
 }
 
 /// The paper's recommendation: the centre of the widest uncut window interval at

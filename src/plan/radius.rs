@@ -22,9 +22,9 @@
 //! the size of the standard deviations). The loop has converged when a step
 //! moves `u` by less than 1e-8 S; the point is accepted only if it lies on
 //! the nonlinear boundary (`|d(u*)| ≤ 1e-6 |g| ‖u*‖`). A clarabel status
-//! other than `Solved` or `AlmostSolved` (the reduced-accuracy step is only
-//! a proposal: the loop's convergence and the boundary test check it) ends
-//! the loop as a failure with that status.
+//! other than `Solved` (`AlmostSolved` included) ends the loop as a failure
+//! with that status. A conic radius that a sampled ray still falls more
+//! than 0.5 % inside after the rounds below is `Failed` too.
 //!
 //! The loop is local, so it is started from several points: the origin
 //! towards each boundary, and the first falls along the sampled rays below.
@@ -162,9 +162,18 @@ impl Perturbed<'_> {
                 consider(design_point(&|u| d(side, u), start), &mut conic);
             }
         }
-        let conic = match conic {
-            Some((sigma, _)) => Radius::Finite { sigma },
-            None => Radius::Failed { reason: failure },
+        // A design point farther than a sampled ray's first fall after every
+        // round is a search that failed, not a radius (issue 7, defect 4).
+        let conic = match (conic, sampled) {
+            (Some((kc, _)), Some(ks)) if ks < kc * (1.0 - AGREE) => Radius::Failed {
+                reason: format!(
+                    "the design-point search stopped at {} σ, beyond a sampled ray's first fall at {} σ, after {ROUNDS} rounds",
+                    crate::fmt::num(kc),
+                    crate::fmt::num(ks)
+                ),
+            },
+            (Some((sigma, _)), _) => Radius::Finite { sigma },
+            (None, _) => Radius::Failed { reason: failure },
         };
         let sampled = match sampled {
             Some(sigma) if sigma.is_finite() => Radius::Finite { sigma },
@@ -401,7 +410,10 @@ fn socp_step(wk: &[f64; 5], g: &[f64; 5], rhs: f64, half_box: f64) -> Result<[f6
         .map_err(|e| format!("clarabel: {e}"))?;
     solver.solve();
     match solver.solution.status {
-        SolverStatus::Solved | SolverStatus::AlmostSolved => {
+        // Only a solved step is taken (issue 7, defect 3): `AlmostSolved`
+        // (solved to reduced accuracy) is a failure of this start like any
+        // other status, and the search goes on from its other starts.
+        SolverStatus::Solved => {
             let x = &solver.solution.x;
             let w = [x[1], x[2], x[3], x[4], x[5]];
             if w.iter().all(|v| v.is_finite()) {

@@ -206,12 +206,7 @@ fn fly_one(
         cm_m: [0.0, 0.0],
     };
     let window = flight.theta0_window(&paper_state, settings);
-    let Some(target) = window
-        .iter()
-        .filter(|w| !w.is_cut())
-        .max_by(|a, b| a.width_rad().total_cmp(&b.width_rad()))
-        .map(|w| w.centre_rad())
-    else {
+    let Some(target) = crate::window::widest_uncut(&window).map(|w| w.centre_rad()) else {
         // No landing window at the paper's touchdown state: nothing to aim
         // at, and nothing solved (the section says so).
         return Ok(FlownDismount {

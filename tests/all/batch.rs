@@ -479,13 +479,13 @@ fn report_isolates_a_problem_that_panics() {
     assert!(out.join("index.html").exists());
 }
 
-/// Issue 7, defect 1b, for `compare`: the strategy that panicked the planner
-/// is an `error` row with its message, the other is ranked and every file
-/// is written; exit 1. (Once the problem reader rejects the value, loading
-/// refuses it as bad input instead: exit 2 naming the key. Either way never
-/// exit 101.)
+/// Issue 7, defect 1b, for `compare`: the value that panicked the planner
+/// (`touchdown_timing_s = 1e200`, the sweep's case) is now refused by the
+/// problem reader, so `compare` refuses the file as bad input before any
+/// work: exit 2 naming the key, nothing written (never 101). A computation
+/// that fails is isolated: the next test.
 #[test]
-fn compare_isolates_a_strategy_that_panics() {
+fn compare_refuses_a_strategy_file_that_does_not_load() {
     let dir = tempfile::tempdir().expect("tempdir");
     let bad = dir.path().join("timing.toml");
     std::fs::write(&bad, panicking_double()).expect("write");
@@ -495,31 +495,57 @@ fn compare_isolates_a_strategy_that_panics() {
         .arg(&bad)
         .arg("--out")
         .arg(&out)
-        .assert();
-    let output = assert.get_output();
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    match output.status.code() {
-        Some(1) => {
-            let mut rdr = csv::Reader::from_path(out.join("compare.csv")).expect("compare.csv");
-            let header = rdr.headers().expect("header").clone();
-            let col = |n: &str| header.iter().position(|h| h == n).expect(n);
-            let rows: Vec<csv::StringRecord> = rdr.records().map(|r| r.expect("row")).collect();
-            assert_eq!(rows.len(), 2);
-            assert_eq!(&rows[0][col("status")], "ok");
-            assert_eq!(&rows[0][col("rank")], "1");
-            assert_eq!(&rows[1][col("status")], "error");
-            assert_eq!(&rows[1][col("rank")], "2", "failed strategies rank last");
-            assert!(rows[1][col("error")].contains("timing.toml"));
-            for f in ["compare.json", "compare-bands.svg", "compare-stick.svg"] {
-                assert!(out.join(f).exists(), "{f}");
-            }
-            let table = String::from_utf8_lossy(&output.stdout);
-            assert!(table.contains("error:"), "{table}");
-            assert!(stderr.contains("1 of 2 strategies failed"), "{stderr}");
-        }
-        Some(2) => assert!(stderr.contains("touchdown_timing_s"), "{stderr}"),
-        code => panic!("compare exited {code:?}: {stderr}"),
-    }
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8_lossy(&assert.get_output().stderr);
+    assert!(
+        stderr.contains("timing.toml") && stderr.contains("uncertainty.touchdown_timing_s"),
+        "{stderr}"
+    );
+    assert!(!out.exists(), "nothing written");
+}
+
+/// Issue 7, defect 1b, for `compare` at the library level (no problem file
+/// or flag can make the planner fail any more): values the reader refuses,
+/// set on loaded problems, make one strategy's computation panic (a NaN
+/// `inertia_min_kg_m2` reaches a clamp) and another's window non-finite (a
+/// NaN `toe_m`). Each is that strategy's error row naming its source and
+/// what failed; the good strategy is planned exactly as alone.
+#[test]
+fn compare_isolates_a_strategy_whose_computation_fails() {
+    use landing::plan::PlanSettings;
+    let good = crate::common::paper("paper-single");
+    let mut panics = crate::common::paper("paper-double");
+    panics.source = "panics.toml".to_string();
+    panics.gymnast.inertia_min_kg_m2 = f64::NAN;
+    let mut non_finite = crate::common::paper("paper-double");
+    non_finite.source = "non-finite.toml".to_string();
+    non_finite.gymnast.toe_m = f64::NAN;
+    let settings = |p: &landing::Problem| {
+        let mut s = PlanSettings::new(p.model.balance_rule);
+        s.samples = 500;
+        s
+    };
+    let results = landing::report::compare(&[panics, good.clone(), non_finite], &settings);
+    assert_eq!(results.len(), 3);
+    let alone = landing::compare::StrategyResult::compute(&good, &settings(&good));
+    assert_eq!(results[1].error(), None);
+    assert_eq!(
+        results[1].outcome.as_ref().ok().map(|s| &s.plan),
+        alone.outcome.as_ref().ok().map(|s| &s.plan)
+    );
+    let panicked = results[0].error().expect("an error row");
+    assert!(
+        panicked.starts_with("panics.toml: the computation panicked"),
+        "{panicked}"
+    );
+    let non_finite = results[2].error().expect("an error row");
+    assert!(
+        non_finite.starts_with("non-finite.toml: ")
+            && non_finite.contains("is not a finite number"),
+        "{non_finite}"
+    );
+    assert_eq!(landing::compare::ranks(&results), vec![2, 1, 3]);
 }
 
 /// `compare`'s ranking puts a failed strategy after every planned one, and

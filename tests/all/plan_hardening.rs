@@ -347,3 +347,52 @@ fn cut_windows_give_no_target() {
     assert!(planned.baseline.is_none());
     assert!(planned.pareto.is_empty());
 }
+
+/// Issue 7, defect 3, as the user sees it: a radius that is not a number
+/// is said in words in the table, the JSON and the CSV, never as `∞`,
+/// `inf` or `null`. With nothing uncertain (every σ 0) no perturbation
+/// exists, so every radius is `unbounded`; with a standard deviation that
+/// is not finite (refused in problem files, possible through the library)
+/// every radius is `failed` with its reason.
+#[test]
+fn unbounded_and_failed_radii_are_said_in_words() {
+    use landing::output::{json, plan_csv, plan_table};
+    let base = paper("paper-double");
+    let imax = base.gymnast.inertia_max_kg_m2;
+    let mut certain = base.clone();
+    certain.uncertainty = Uncertainty {
+        touchdown_timing_s: 0.0,
+        icm_kg_m2: 0.0,
+        angular_momentum_rel: 0.0,
+        vx0_m_s: 0.0,
+        vy0_m_s: 0.0,
+    };
+    let failing = with_sigma(&base, 3, f64::NAN);
+    for (problem, word) in [(certain, "unbounded"), (failing, "failed")] {
+        let p = plan(&problem, &settings(500));
+        assert!(!p.targets.is_empty(), "{word}: a target");
+        for t in p.targets.iter().chain(&p.baseline) {
+            assert_eq!(t.robust_radius.label(), word);
+            assert_eq!(t.robust_radius_sampled.label(), word);
+        }
+        let table = plan_table(&p, imax);
+        assert!(
+            table.contains(word) && !table.contains('∞') && !table.contains("inf "),
+            "{table}"
+        );
+        let j: serde_json::Value = serde_json::from_str(&json(&p)).expect("json");
+        let r = &j["targets"][0]["robust_radius"];
+        assert_eq!(r["status"], word, "{r}");
+        assert!(r.get("sigma").is_none_or(|s| !s.is_null()), "{r}");
+        if word == "failed" {
+            assert!(
+                r["reason"]
+                    .as_str()
+                    .is_some_and(|s| s.contains("not finite")),
+                "{r}"
+            );
+        }
+        let csv = plan_csv(std::slice::from_ref(&p));
+        assert!(csv.contains(word) && !csv.contains("inf"), "{csv}");
+    }
+}
