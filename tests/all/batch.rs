@@ -443,13 +443,16 @@ fn committed_comparisons_are_current() {
     }
 }
 
-/// Issue 7, defect 1b: a problem whose computation fails (here one that
-/// panicked the planner) becomes an error row and an error page; the other
-/// problem's page and the whole summary are still written; exit 1 (not 101
-/// with no files). If the problem reader rejects the value at load time
-/// (defect 1's fix) it is an error row all the same.
+/// Issue 7, defect 1b: a problem that fails (here the file that panicked
+/// the planner, `touchdown_timing_s = 1e200`, which the reader now refuses
+/// at load time, defect 1's fix) becomes an error row and an error page; the
+/// other problem's page and the whole summary are still written; exit 1
+/// (not 101 with no files). A panic or non-finite figure inside the
+/// computation is isolated by the same `isolate::isolated` (its unit tests;
+/// `compare_isolates_a_strategy_whose_computation_fails` through
+/// `report::compare`).
 #[test]
-fn report_isolates_a_problem_that_panics() {
+fn report_isolates_a_problem_that_fails() {
     let dir = tempfile::tempdir().expect("tempdir");
     let inputs = dir.path().join("inputs");
     std::fs::create_dir_all(&inputs).expect("mkdir");
