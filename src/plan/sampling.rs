@@ -79,24 +79,27 @@ impl Samples {
     /// (tested).
     pub fn new(seed: u64, n: usize) -> Self {
         let mut rng = Rng::new(seed);
-        let mut bits = Vec::with_capacity(n);
-        for _ in 0..n {
-            let mut b = [0u64; 6];
-            for x in &mut b {
-                *x = rng.next_u64();
+        let mut u: Vec<[f64; 5]> = Vec::with_capacity(n);
+        // A block of bits at a time, so that the bits (48 bytes a draw) are
+        // never all held beside the draws (40 bytes): at 10⁷ samples both
+        // together were 0.9 GB.
+        let mut bits: Vec<[u64; 6]> = Vec::with_capacity(n.min(DRAW_BLOCK));
+        while u.len() < n {
+            bits.clear();
+            for _ in 0..(n - u.len()).min(DRAW_BLOCK) {
+                let mut b = [0u64; 6];
+                for x in &mut b {
+                    *x = rng.next_u64();
+                }
+                bits.push(b);
             }
-            bits.push(b);
-        }
-        let u = bits
-            .par_iter()
-            .with_min_len(CHUNK)
-            .map(|b| {
+            u.par_extend(bits.par_iter().with_min_len(CHUNK).map(|b| {
                 let (a, b0) = normal_pair(b[0], b[1]);
                 let (c, d) = normal_pair(b[2], b[3]);
                 let (e, _) = normal_pair(b[4], b[5]);
                 [a, b0, c, d, e]
-            })
-            .collect();
+            }));
+        }
         Samples { seed, u }
     }
 
@@ -145,6 +148,9 @@ fn normal_pair(first: u64, second: u64) -> (f64, f64) {
 
 /// Samples per rayon task.
 const CHUNK: usize = 2048;
+
+/// Draws whose generator bits [`Samples::new`] holds at a time (3 MB).
+const DRAW_BLOCK: usize = 1 << 16;
 
 /// Samples per rayon task for a run of `n`: [`CHUNK`], smaller for short
 /// runs (the polish's screens) so that both cores stay busy to the end,

@@ -215,10 +215,11 @@ fn no_balanceable_landing_gives_no_target() {
 /// `Rng::normal_pair` three times per draw (the fifth coordinate the first
 /// of the third pair), as the sequential generator did, or every committed
 /// stick probability would move. And `Samples::shared` hands out the same
-/// draws as `Samples::new`, for another seed or size too.
+/// draws as `Samples::new`, for another seed or size too. 150 000 draws
+/// span three of `Samples::new`'s blocks of 65 536 (the last one partial).
 #[test]
 fn samples_are_the_sequential_normal_pairs() {
-    for (seed, n) in [(1u64, 5_000usize), (7, 3)] {
+    for (seed, n) in [(1u64, 5_000usize), (7, 3), (2, 150_000)] {
         let mut rng = landing::stats::Rng::new(seed);
         let expected: Vec<[f64; 5]> = (0..n)
             .map(|_| {
