@@ -442,8 +442,9 @@ impl PyProblem {
     /// "falls_forward", "falls_backward" or "no_landing"), touchdown (the
     /// landing model's input: time_s, theta0_rad, omega0_rad_s, icm_kg_m2,
     /// r_m, vx0_m_s, vy0_m_s, rotation_rad, cm_m; None when not a landing),
-    /// no_landing (why not, or None), floor_contact_s (for a body that
-    /// hits the floor before its last half-turn, when it did; else None),
+    /// no_landing (why not, or None), floor_contact (for a flight that is
+    /// not a landing, when and with which point the body first met the
+    /// floor: time_s, point; else None),
     /// balanced, margin_j (J or None),
     /// rotation_error, landing (impact and balance details or None),
     /// theta0_window (the θ0 intervals at this touchdown, rad),

@@ -10,6 +10,7 @@ use std::path::PathBuf;
 use anyhow::anyhow;
 
 use landing::flight::summary::{FlightRun, FlightSummary, SummaryError};
+use landing::flight::NoLandingReason;
 use landing::output;
 
 use super::failure::{usage, Failure};
@@ -151,25 +152,32 @@ fn table(s: &FlightSummary) -> String {
                 ))
             );
         }
-        (None, Some(n)) => match s.floor_contact_s {
-            Some(contact) => {
-                let _ = writeln!(
-                    out,
-                    "no landing: the ankle reached the floor at {contact:.4} s, before the last half-turn (which would begin at {:.4} s, lean {:+.4} rad)",
-                    n.time_s, n.lean_rad
-                );
+        (None, Some(n)) => {
+            let reason = n.reason.as_str().replace('_', " ");
+            match s.floor_contact {
+                Some(c) if n.reason == NoLandingReason::FloorBeforeLastHalfTurn => {
+                    let _ = writeln!(
+                        out,
+                        "no landing: the {} reached the floor at {:.4} s, before the last half-turn (which would begin at {:.4} s, lean {:+.4} rad)",
+                        c.point, c.time_s, n.time_s, n.lean_rad
+                    );
+                }
+                Some(c) => {
+                    let _ = writeln!(
+                        out,
+                        "no landing: {reason} (the ankle came down at {:.4} s, lean {:+.4} rad, phase {:?}); the {} reached the floor first, at {:.4} s",
+                        n.time_s, n.lean_rad, n.phase, c.point, c.time_s
+                    );
+                }
+                None => {
+                    let _ = writeln!(
+                        out,
+                        "no landing: {reason} at {:.4} s (lean {:+.4} rad, phase {:?})",
+                        n.time_s, n.lean_rad, n.phase
+                    );
+                }
             }
-            None => {
-                let _ = writeln!(
-                    out,
-                    "no landing: {} at {:.4} s (lean {:+.4} rad, phase {:?})",
-                    n.reason.as_str().replace('_', " "),
-                    n.time_s,
-                    n.lean_rad,
-                    n.phase
-                );
-            }
-        },
+        }
         (None, None) => {}
     }
     let q = &s.opening_search;

@@ -292,9 +292,27 @@ pub enum Phase {
     Landing,
 }
 
-/// Scan step of [`Flight::floor_contact_s`] (s): a tenth of the 50 ms
-/// or so an ankle coming down at 5 m/s takes to pass 0.25 m.
+/// Scan step of [`Flight::floor_contact`] (s): a tenth of the 50 ms or so
+/// a point coming down at 5 m/s takes to pass 0.25 m.
 pub const FLOOR_SCAN_STEP_S: f64 = 0.005;
+
+/// The stick figure's points [`Flight::floor_contact`] watches, in the
+/// order of [`crate::body::Pose::points`] (its CM, last there, is not a
+/// point of the body's outline).
+const FLOOR_POINTS: [&str; 9] = [
+    "toe", "heel", "ankle", "knee", "hip", "shoulder", "elbow", "hand", "head top",
+];
+
+/// Where and when a flight that is not a landing first met the floor
+/// ([`Flight::floor_contact`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FloorContact {
+    /// When (s after take-off).
+    pub time_s: f64,
+    /// The stick figure's point that touched: `toe`, `heel`, `ankle`,
+    /// `knee`, `hip`, `shoulder`, `elbow`, `hand` or `head top`.
+    pub point: &'static str,
+}
 
 /// Why a flight does not end in a landing the landing model can take.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -1116,30 +1134,52 @@ impl Flight {
         }
     }
 
-    /// When the ankle first comes down to its standing height above the
-    /// floor after take-off, at or before `before_s`, having been above it
-    /// (s after take-off); `None` if it stays above. For a flight that hits
-    /// the floor before its last half-turn
-    /// ([`NoLandingReason::FloorBeforeLastHalfTurn`]), whose no-landing
-    /// time is when that half-turn begins, this is when the body reached
-    /// the floor. The ankle height is scanned every
-    /// [`FLOOR_SCAN_STEP_S`] and the first crossing refined by Brent's
-    /// method to 1e-12 s (a dip below the floor and back within one step is
-    /// not seen).
-    pub fn floor_contact_s(&self, takeoff: &Takeoff, open_s: f64, before_s: f64) -> Option<f64> {
+    /// When the stick figure first comes down to the floor after take-off,
+    /// at or before `before_s`, having been clear of it: the first time its
+    /// lowest point (toe, heel, ankle, knee, hip, shoulder, elbow, hand or
+    /// head top, [`Flight::pose_at`]) reaches `y = 0`, and which point;
+    /// `None` if it stays clear. For a flight that is not a landing this is
+    /// where it ends: a body half a turn short or rotated past the upright
+    /// meets the floor with its head, hands or back before the ankle comes
+    /// down. The lowest point is scanned every [`FLOOR_SCAN_STEP_S`] and the
+    /// first descent refined by Brent's method to 1e-12 s (a dip below the
+    /// floor and back within one step is not seen). The points are joint
+    /// centres and ends, so the body's surface would touch a little earlier.
+    pub fn floor_contact(
+        &self,
+        takeoff: &Takeoff,
+        open_s: f64,
+        before_s: f64,
+    ) -> Option<FloorContact> {
         if !(before_s.is_finite() && before_s > 0.0) {
             return None;
         }
-        let stand = self.body.ankle_height_m();
-        let gap = |t: f64| self.state_at(takeoff, open_s, t).ankle_m[1] - stand;
+        let lowest = |t: f64| -> (f64, usize) {
+            let points = self.pose_at(takeoff, open_s, t).points();
+            points[..FLOOR_POINTS.len()].iter().enumerate().fold(
+                (f64::INFINITY, 0),
+                |(y, k), (j, p)| {
+                    if p[1] < y {
+                        (p[1], j)
+                    } else {
+                        (y, k)
+                    }
+                },
+            )
+        };
+        let height = |t: f64| lowest(t).0;
         let steps = (before_s / FLOOR_SCAN_STEP_S).ceil() as usize;
-        let (mut above, mut prev) = (false, 0.0);
+        let (mut clear, mut prev) = (false, 0.0);
         for k in 1..=steps {
             let t = (k as f64 * FLOOR_SCAN_STEP_S).min(before_s);
-            if gap(t) > 0.0 {
-                above = true;
-            } else if above {
-                return Some(crate::roots::brent(gap, prev, t, 1e-12).unwrap_or(t));
+            if height(t) > 0.0 {
+                clear = true;
+            } else if clear {
+                let time_s = crate::roots::brent(height, prev, t, 1e-12).unwrap_or(t);
+                return Some(FloorContact {
+                    time_s,
+                    point: FLOOR_POINTS[lowest(time_s).1],
+                });
             }
             prev = t;
         }
@@ -1147,17 +1187,15 @@ impl Flight {
     }
 
     /// When the flight of `takeoff` opening at `open_s` ends: its
-    /// touchdown; for a body that hits the floor before its last half-turn,
-    /// when it reached the floor ([`Flight::floor_contact_s`]); else the
-    /// time of its non-landing. The trajectory and the stick-figure strip
-    /// end there.
+    /// touchdown; for a flight that is not a landing, when the body first
+    /// reached the floor ([`Flight::floor_contact`]), else the time of its
+    /// non-landing. The trajectory and the stick-figure strip end there.
     pub fn end_s(&self, takeoff: &Takeoff, open_s: f64) -> f64 {
         match self.fly_unchecked(takeoff, open_s) {
             Arrival::Touchdown(t) => t.time_s,
-            Arrival::NoLanding(n) if n.reason == NoLandingReason::FloorBeforeLastHalfTurn => self
-                .floor_contact_s(takeoff, open_s, n.time_s)
-                .unwrap_or(n.time_s),
-            Arrival::NoLanding(n) => n.time_s,
+            Arrival::NoLanding(n) => self
+                .floor_contact(takeoff, open_s, n.time_s)
+                .map_or(n.time_s, |c| c.time_s),
         }
     }
 

@@ -23,7 +23,7 @@ use serde::Serialize;
 use thiserror::Error;
 
 use super::{
-    Arrival, Flight, FlightError, LandingOutcome, LandingSettings, NoLanding, NoLandingReason,
+    Arrival, Flight, FlightError, FloorContact, LandingOutcome, LandingSettings, NoLanding,
     OpeningSearch, RotationError, Takeoff, TouchdownState, TrajectorySample, Verdict,
 };
 use crate::problem::Problem;
@@ -135,11 +135,11 @@ pub struct FlightSummary {
     pub touchdown: Option<TouchdownState>,
     /// Why the flight is not a landing, or `null`.
     pub no_landing: Option<NoLanding>,
-    /// For a flight that hits the floor before its last half-turn (whose
-    /// `no_landing.time_s` is when that half-turn would begin), when the
-    /// ankle came down to the floor (s after take-off,
-    /// [`Flight::floor_contact_s`]); `null` otherwise.
-    pub floor_contact_s: Option<f64>,
+    /// For a flight that is not a landing, when and with which point the
+    /// body first met the floor ([`Flight::floor_contact`]; the trajectory
+    /// ends there), `{"time_s", "point"}`; `null` for a landing, or if the
+    /// body never came clear of the floor.
+    pub floor_contact: Option<FloorContact>,
     /// Whether the landing sticks (false when not a landing).
     pub balanced: bool,
     /// Balance margin (J); `null` when not a landing or the impact has no
@@ -294,12 +294,10 @@ impl FlightRun {
             verdict,
             touchdown,
             no_landing,
-            floor_contact_s: no_landing
-                .filter(|n| n.reason == NoLandingReason::FloorBeforeLastHalfTurn)
-                .and_then(|n| {
-                    self.flight
-                        .floor_contact_s(&self.takeoff, self.open_s, n.time_s)
-                }),
+            floor_contact: no_landing.and_then(|n| {
+                self.flight
+                    .floor_contact(&self.takeoff, self.open_s, n.time_s)
+            }),
             balanced: fl.stuck(),
             margin_j: margin.is_finite().then_some(margin),
             rotation_error: fl.rotation_error(self.takeoff.angular_momentum_kg_m2_s),
@@ -319,9 +317,9 @@ impl FlightRun {
         })
     }
 
-    /// When the flight ends ([`Flight::end_s`]): the touchdown; the floor
-    /// contact of a body that hits the floor before its last half-turn;
-    /// else the time of the non-landing.
+    /// When the flight ends ([`Flight::end_s`]): the touchdown; for a
+    /// flight that is not a landing, the body's first contact with the
+    /// floor (else the time of the non-landing).
     pub fn end_s(&self) -> f64 {
         self.flight.end_s(&self.takeoff, self.open_s)
     }

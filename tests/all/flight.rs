@@ -541,10 +541,12 @@ fn forward_somersault_is_the_mirror_of_a_backward_one() {
 /// flown with 5 somersaults instead of 2. Its no-landing time is when the
 /// last half-turn would begin (3.32 s, 4.5 turns on), and the trajectory
 /// and the strip went on to it, the CM 37 m below the floor. The flight now
-/// ends where the ankle first came down to the floor. Up to then the body
+/// ends where the stick figure first meets the floor. Up to then the body
 /// moves exactly as in the 2-somersault flight (the count only names the
-/// half-turn that counts), so that moment is the 2-somersault touchdown;
-/// both are roots to 1e-12 s found by different scans, hence 1e-9 s.
+/// half-turn that counts), which lands leaning 10.8° forward: its toe, a
+/// foot length ahead of the ankle, meets the floor a few milliseconds
+/// before the ankle comes down to standing height (0.19 m × sin 10.8° ≈
+/// 3.6 cm at 4.9 m/s ≈ 7 ms). A landing's flight ends at its touchdown.
 #[test]
 fn a_body_that_hits_the_floor_early_ends_its_flight_there() {
     let (f, two, open) = example("floor-double-back-tuck");
@@ -558,27 +560,52 @@ fn a_body_that_hits_the_floor_early_ends_its_flight_there() {
     assert_eq!(n.reason, NoLandingReason::FloorBeforeLastHalfTurn);
     let landed = touchdown(f.fly(&two, open).expect("valid"));
     let contact = f
-        .floor_contact_s(&five, open, n.time_s)
-        .expect("the ankle comes down");
-    assert_abs_diff_eq!(contact, landed.time_s, epsilon = 1e-9);
-    assert!(contact < n.time_s - 1.0, "{contact} vs {}", n.time_s);
-    assert_eq!(f.end_s(&five, open), contact);
+        .floor_contact(&five, open, n.time_s)
+        .expect("the body comes down");
+    assert_eq!(contact.point, "toe");
+    let early = landed.time_s - contact.time_s;
+    assert!(early > 0.003 && early < 0.012, "{early} s before touchdown");
+    assert_eq!(f.end_s(&five, open), contact.time_s);
+    // At the contact the toe is on the floor and no point below it.
+    let pose = f.pose_at(&five, open, contact.time_s);
+    assert_abs_diff_eq!(pose.toe_m[1], 0.0, epsilon = 1e-9);
+    assert!(pose.points().iter().all(|p| p[1] > -1e-9), "{pose:?}");
     let path = f.trajectory(&five, open, 0.01, f.end_s(&five, open));
-    let last = path.last().expect("samples");
-    assert_eq!(last.time_s, contact);
-    assert!(
-        path.iter().all(|p| p.cm_y_m > 0.5),
-        "the CM goes down to {}",
-        path.iter().map(|p| p.cm_y_m).fold(f64::INFINITY, f64::min)
-    );
-    // A landing's flight ends at its touchdown.
+    assert_eq!(path.last().expect("samples").time_s, contact.time_s);
+    assert!(path.iter().all(|p| p.cm_y_m > 0.5));
     assert_eq!(f.end_s(&two, open), landed.time_s);
 }
 
-/// The same through `landing flight`: the JSON's `floor_contact_s`, the
+/// Over- and under-rotated flights (opening too late or too early) whose
+/// ankle comes down in the last half-turn: the body has met the floor
+/// before, head first, and the trajectory went on with the CM 0.7–0.8 m
+/// below the floor (a hostile sweep, 2026-12-22). It now ends at the
+/// contact, with every point of the figure at or above the floor.
+#[test]
+fn a_flight_that_is_not_a_landing_ends_where_the_body_meets_the_floor() {
+    let (f, to, _) = example("floor-double-back-tuck");
+    for open in [0.15, 0.3, 0.8, 0.9, 1.0] {
+        let Arrival::NoLanding(n) = f.fly(&to, open).expect("valid") else {
+            panic!("{open}: not a landing");
+        };
+        let c = f.floor_contact(&to, open, n.time_s).expect("a contact");
+        assert!(c.time_s < n.time_s, "{open}: {c:?} {n:?}");
+        assert_eq!(f.end_s(&to, open), c.time_s);
+        for t in f.trajectory(&to, open, 0.01, c.time_s) {
+            let pose = f.pose_at(&to, open, t.time_s);
+            assert!(
+                pose.points().iter().all(|p| p[1] > -1e-9),
+                "{open}: below the floor at {} s",
+                t.time_s
+            );
+        }
+    }
+}
+
+/// The same through `landing flight`: the JSON's `floor_contact`, the
 /// table's sentence and the CSV's last row.
 #[test]
-fn flight_reports_the_floor_contact_of_an_early_floor() {
+fn flight_reports_the_floor_contact_of_a_flight_that_is_not_a_landing() {
     use crate::common::{edited, landing, stdout_ok};
     let text =
         std::fs::read_to_string("problems/flight/floor-double-back-tuck.toml").expect("committed");
@@ -595,7 +622,10 @@ fn flight_reports_the_floor_contact_of_an_early_floor() {
             .arg(&csv),
     ))
     .expect("json");
-    let contact = json["floor_contact_s"].as_f64().expect("a floor contact");
+    let contact = json["floor_contact"]["time_s"]
+        .as_f64()
+        .expect("a floor contact");
+    assert_eq!(json["floor_contact"]["point"], "toe");
     let begins = json["no_landing"]["time_s"].as_f64().expect("a time");
     assert!(contact > 0.9 && contact < 1.0 && begins > 3.0, "{json}");
     let rows = std::fs::read_to_string(&csv).expect("csv");
@@ -609,10 +639,25 @@ fn flight_reports_the_floor_contact_of_an_early_floor() {
     assert_eq!(t, contact);
     let table = String::from_utf8(stdout_ok(landing().arg("flight").arg(&file))).expect("utf-8");
     assert!(
-        table.contains("the ankle reached the floor at 0.9645 s, before the last half-turn"),
+        table.contains(
+            "no landing: the toe reached the floor at 0.9580 s, before the last half-turn"
+        ),
         "{table}"
     );
-    // A flight problem with no early floor has none.
+    // Over-rotated: the head first.
+    let table = String::from_utf8(stdout_ok(
+        landing()
+            .arg("flight")
+            .arg("problems/flight/floor-double-back-tuck.toml")
+            .args(["--open-s", "0.8"]),
+    ))
+    .expect("utf-8");
+    assert!(
+        table.contains("no landing: over rotated (the ankle came down at")
+            && table.contains("the head top reached the floor first"),
+        "{table}"
+    );
+    // A landing has none.
     let json: serde_json::Value = serde_json::from_slice(&stdout_ok(
         landing()
             .arg("flight")
@@ -620,7 +665,7 @@ fn flight_reports_the_floor_contact_of_an_early_floor() {
             .args(["--format", "json"]),
     ))
     .expect("json");
-    assert!(json["floor_contact_s"].is_null(), "{json}");
+    assert!(json["floor_contact"].is_null(), "{json}");
 }
 
 /// Flights that are not landings are outcomes with their reasons.

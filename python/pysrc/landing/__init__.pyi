@@ -287,7 +287,7 @@ class Problem:
         """The nominal flight from take-off to touchdown and its landing:
         the dict of ``landing flight NAME --format json`` (keys "problem",
         "source", "open_s", "takeoff", "verdict", "touchdown", "no_landing",
-        "floor_contact_s", "balanced", "margin_j", "rotation_error", "landing",
+        "floor_contact", "balanced", "margin_j", "rotation_error", "landing",
         "theta0_window", "time_in_window_s", "opening_window",
         "opening_window_ms", "opening_search"; README, "landing flight").
 
