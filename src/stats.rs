@@ -188,12 +188,41 @@ pub fn wilson_95(k: u64, n: u64) -> [f64; 2] {
     let denom = 1.0 + z * z / n;
     let centre = (p + z * z / (2.0 * n)) / denom;
     let half = z * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt() / denom;
-    [(centre - half).max(0.0), (centre + half).min(1.0)]
+    // At k = 0 the lower end is exactly 0 (centre = half), at k = n the
+    // upper exactly 1; rounding left 3.5e-18 for 0 of 100.
+    let lo = if k == 0 {
+        0.0
+    } else {
+        (centre - half).max(0.0)
+    };
+    let hi = if k as f64 == n {
+        1.0
+    } else {
+        (centre + half).min(1.0)
+    };
+    [lo, hi]
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn wilson_ends_are_exact_at_none_and_all() {
+        // 0 of 100 stuck: the interval starts at 0 exactly (it printed
+        // 3.469446951953614e-18); all 100: it ends at 1 exactly.
+        for n in [1u64, 7, 100, 100_000] {
+            assert_eq!(wilson_95(0, n)[0], 0.0);
+            assert_eq!(wilson_95(n, n)[1], 1.0);
+        }
+        // Interior counts as the formula gives: 50 of 100, the same
+        // expressions evaluated in Python (2026-12-22) give
+        // 0.4038315303659956 and 0.5961684696340044; 1e-12 allows for
+        // a different order of rounding.
+        let [lo, hi] = wilson_95(50, 100);
+        approx::assert_abs_diff_eq!(lo, 0.403_831_530_365_995_6, epsilon = 1e-12);
+        approx::assert_abs_diff_eq!(hi, 0.596_168_469_634_004_4, epsilon = 1e-12);
+    }
 
     #[test]
     fn normal_cdf_reference_values() {

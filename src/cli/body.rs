@@ -21,7 +21,9 @@ pub struct Args {
     #[arg(default_value = "paper-gymnast")]
     problem: String,
     /// Output format: table (default) or json.
-    #[arg(long, value_enum)]
+    // The shared `Format` also has csv, refused with a hint below: the
+    // help lists only the two this command writes.
+    #[arg(long, value_enum, hide_possible_values = true)]
     format: Option<Format>,
     /// Also write the stick figures of every shape (SVG) to this file.
     #[arg(long)]

@@ -29,7 +29,9 @@ pub struct Args {
     #[arg(long, allow_hyphen_values = true, value_parser = super::flags::finite)]
     open_s: Option<f64>,
     /// Output format: table (default) or json.
-    #[arg(long, value_enum)]
+    // The shared `Format` also has csv, refused with a hint below: the
+    // help lists only the two this command writes.
+    #[arg(long, value_enum, hide_possible_values = true)]
     format: Option<Format>,
     /// Also write the trajectory (CSV: t, CM x/y, trunk angle, the three
     /// joint angles, Icm, trunk rate) to this file.

@@ -1088,3 +1088,25 @@ fn forward_problem_plans_as_the_mirror_of_the_backward_one() {
         assert_ne!(fb.forward_fall_is, ff.forward_fall_is);
     }
 }
+
+/// `flight --help` and `body --help` listed csv among `--format`'s values,
+/// which both refuse (the sweep of 2026-12-22): the help names the two they
+/// write, and csv is still refused with its hint.
+#[test]
+fn flight_and_body_help_offer_only_the_formats_they_write() {
+    use crate::common::{landing, stderr_with, stdout_ok};
+    for command in ["flight", "body"] {
+        let help =
+            String::from_utf8(stdout_ok(landing().args([command, "--help"]))).expect("utf-8");
+        let line = help
+            .lines()
+            .find(|l| l.contains("--format"))
+            .expect("a --format line");
+        assert!(
+            line.contains("table (default) or json") && !line.contains("csv"),
+            "{line}"
+        );
+        let err = stderr_with(landing().args([command, "--format", "csv"]), 2);
+        assert!(err.contains("expected table or json"), "{err}");
+    }
+}
