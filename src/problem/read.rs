@@ -124,7 +124,25 @@ fn span_hint(text: &str, span: Option<std::ops::Range<usize>>) -> String {
     // (a duplicate table, an integer too large for TOML).
     let from = before.rfind('\n').map_or(0, |k| k + 1);
     let to = text[start..].find('\n').map_or(text.len(), |k| start + k);
-    let shown = cut(text[from..to].trim(), LINE_MAX_CHARS);
+    let whole: Vec<char> = text[from..to].trim_end().chars().collect();
+    // A long line is quoted around the column, so that what the parser
+    // points at is in the quote.
+    let shown = if whole.len() <= LINE_MAX_CHARS {
+        cut(text[from..to].trim(), LINE_MAX_CHARS)
+    } else {
+        let half = LINE_MAX_CHARS / 2;
+        let first = (column - 1)
+            .saturating_sub(half)
+            .min(whole.len() - LINE_MAX_CHARS);
+        let window: String = whole[first..first + LINE_MAX_CHARS].iter().collect();
+        let lead = if first > 0 { "…" } else { "" };
+        let tail = if first + LINE_MAX_CHARS < whole.len() {
+            "…"
+        } else {
+            ""
+        };
+        format!("{lead}{}{tail}", cut(&window, LINE_MAX_CHARS))
+    };
     if shown.is_empty() {
         format!(" (line {line}, column {column})")
     } else {
@@ -1747,6 +1765,27 @@ impl Reader<'_> {
         for o in open_range_s.unwrap_or([open_s, open_s]) {
             flight.check_open_s(o).map_err(|e| self.flight_error(e))?;
         }
+        // The body at take-off stands on the floor or above it: a CM lower
+        // than the take-off shape allows puts the body in the floor (the
+        // flight's floor contact is then never found).
+        let lowest = flight
+            .pose_at(&takeoff_state, open_s, 0.0)
+            .points()
+            .iter()
+            .map(|p| p[1])
+            .fold(f64::INFINITY, f64::min);
+        if lowest < -TAKEOFF_BELOW_FLOOR_M {
+            return Err(self.invalid(
+                "takeoff.cm_height_m",
+                num(cm_height_m),
+                &format!(
+                    "a take-off with the body on or above the floor: in the take-off shape at trunk_angle_rad = {} its lowest point is {} m below the CM, so cm_height_m must be at least {} m",
+                    num(trunk_angle_rad),
+                    num(super::round6(cm_height_m - lowest)),
+                    num(super::round6(cm_height_m - lowest - TAKEOFF_BELOW_FLOOR_M))
+                ),
+            ));
+        }
         // The dismount of the nominal flight (docs/model.md §11).
         let g = model.gravity_m_s2;
         let vy0 = match flight.fly_unchecked(&takeoff_state, open_s) {
@@ -1795,6 +1834,12 @@ impl Reader<'_> {
         Ok((pf, dismount))
     }
 }
+
+/// How far below the floor the take-off pose's lowest point may lie (m): a
+/// gymnast pushing off from her toes, drawn as a rigid stick figure leaning
+/// with her trunk, can dip a few centimetres below it; the examples' lowest
+/// points are 4 mm to 2.2 m above.
+const TAKEOFF_BELOW_FLOOR_M: f64 = 0.05;
 
 /// The touchdown spreads of a flight problem (for the commands that read
 /// [`Uncertainty`]): the defaults, with the shared `angular_momentum_rel`

@@ -341,10 +341,12 @@ fn bad_flight_keys_exit_2_naming_file_and_key() {
         "takeoff.vy_m_s",
         &["[-15, 15] m/s"],
     );
-    // A take-off that can never come down onto the feet.
+    // A take-off that can never come down onto the feet: the body clear of
+    // the floor (0.898 m is the least CM height here), the CM below the
+    // landing shape's standing height (0.939 m) and falling.
     r(
-        e("cm_height_m = 1.05", "cm_height_m = 0.3")
-            .replacen("vy_m_s = 4.6", "vy_m_s = -1", 1)
+        e("cm_height_m = 1.05", "cm_height_m = 0.9")
+            .replacen("vy_m_s = 4.6", "vy_m_s = -0.5", 1)
             .as_str(),
         "takeoff.vy_m_s",
         &["standing CM height"],
@@ -1109,4 +1111,36 @@ fn flight_and_body_help_offer_only_the_formats_they_write() {
         let err = stderr_with(landing().args([command, "--format", "csv"]), 2);
         assert!(err.contains("expected table or json"), "{err}");
     }
+}
+
+/// A take-off CM so low that the body starts in the floor (`cm_height_m =
+/// 0.01` flew, a "falls forward" verdict for a body 0.9 m under the floor;
+/// the sweep of 2026-12-22) is refused, naming the least height; the
+/// example's own 1.05 m, and 0.9 m, fly. The least height is the take-off
+/// pose's depth below the CM (0.948 m for this shape and trunk angle, from
+/// the refusal) less the 5 cm allowed.
+#[test]
+fn a_take_off_with_the_body_in_the_floor_is_refused() {
+    use crate::common::{edited, landing, stderr_with, stdout_ok};
+    let text =
+        std::fs::read_to_string("problems/flight/floor-double-back-tuck.toml").expect("committed");
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("low.toml");
+    std::fs::write(
+        &file,
+        edited(&text, &[("cm_height_m = 1.05", "cm_height_m = 0.01")]),
+    )
+    .expect("write");
+    let err = stderr_with(landing().arg("flight").arg(&file), 2);
+    assert!(
+        err.contains("low.toml: key `takeoff.cm_height_m` = 0.01: expected a take-off with the body on or above the floor")
+            && err.contains("must be at least 0.898331 m"),
+        "{err}"
+    );
+    std::fs::write(
+        &file,
+        edited(&text, &[("cm_height_m = 1.05", "cm_height_m = 0.9")]),
+    )
+    .expect("write");
+    stdout_ok(landing().arg("flight").arg(&file));
 }

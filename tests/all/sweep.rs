@@ -848,6 +848,26 @@ fn toml_syntax_errors_quote_the_line() {
         err.contains("`somersaults = 99999999999999999999`"),
         "{err}"
     );
+    // A line longer than the quote is quoted around the column: the `@` the
+    // parser stops at, 6 000 characters in, is shown.
+    let long = dir.path().join("long.toml");
+    let ones = vec!["1"; 2000].join(", ");
+    fs::write(
+        &long,
+        edited(
+            DOUBLE,
+            &[("vx0_m_s = 2.44", &format!("vx0_m_s = [{ones}, @]"))],
+        ),
+    )
+    .expect("write");
+    let err = stderr_with(
+        landing()
+            .arg("evaluate")
+            .arg(&long)
+            .args(["--theta0", "0", "--omega0", "10"]),
+        2,
+    );
+    assert!(err.contains(": `…, 1, 1,") && err.contains(", @]"), "{err}");
 }
 
 /// A number flag that reads as ±∞ or NaN is refused as typed: `--open-s
