@@ -18,12 +18,13 @@ pub fn num(x: f64) -> String {
 }
 
 /// A difference with an explicit sign and `decimals` places; one that
-/// rounds to zero is `±0.00`, never `-0.00` or `+0.00` (a plan that gains
-/// −1e-6 points has not lost any a reader can see).
+/// rounds to zero is `0.00`, never `-0.00` or `+0.00` (a plan that gains
+/// −1e-6 points has not lost any a reader can see; `±` would read as an
+/// uncertainty).
 pub fn signed(x: f64, decimals: usize) -> String {
     let s = format!("{x:+.decimals$}");
     match s.strip_prefix(['+', '-']) {
-        Some(digits) if digits.chars().all(|c| c == '0' || c == '.') => format!("±{digits}"),
+        Some(digits) if digits.chars().all(|c| c == '0' || c == '.') => digits.to_string(),
         _ => s,
     }
 }
@@ -40,9 +41,9 @@ mod tests {
 
     #[test]
     fn a_difference_that_rounds_to_zero_has_no_sign() {
-        assert_eq!(signed(-1e-6, 2), "±0.00");
-        assert_eq!(signed(0.004, 2), "±0.00");
-        assert_eq!(signed(-0.0, 2), "±0.00");
+        assert_eq!(signed(-1e-6, 2), "0.00");
+        assert_eq!(signed(0.004, 2), "0.00");
+        assert_eq!(signed(-0.0, 2), "0.00");
         assert_eq!(signed(-0.006, 2), "-0.01");
         assert_eq!(signed(12.345, 1), "+12.3");
         assert_eq!(signed(f64::NAN, 2), "NaN");

@@ -942,7 +942,7 @@ pub fn flight_plan_table(plan: &crate::plan::flight::FlightPlan) -> String {
         // looked at: a band between two that miss on the same side is not
         // ruled out.
         let why = if ranged {
-            "no opening window meets the open_s range at any (s, H) point of the search (a grid of 5 points per ranged variable, and the band of H between neighbours one under- and one over-rotated; a band between two that miss on the same side is not ruled out)"
+            "no opening window meets the open_s range at any (s, H) point of the search: a grid of 5 points per ranged variable, and a band of H sought only between neighbours one under- and one over-rotated when opening at the middle of the range; other bands (of s, or sticking only at other opening times) are not ruled out"
         } else {
             "the open_s range meets no opening window (no opening time in it sticks)"
         };

@@ -177,12 +177,15 @@ fn simpson(f: &impl Fn(f64) -> f64, lo: f64, hi: f64, n: usize) -> f64 {
     sum * h / 3.0
 }
 
-/// Wilson score interval at 95 % for `k` successes in `n` trials.
+/// Wilson score interval at 95 % for `k` successes in `n` trials
+/// (`k ≤ n`; a larger `k` is read as `n`).
 pub fn wilson_95(k: u64, n: u64) -> [f64; 2] {
+    let k = k.min(n);
     if n == 0 {
         return [0.0, 1.0];
     }
     let z = 1.959_963_984_540_054;
+    let count = n;
     let n = n as f64;
     let p = k as f64 / n;
     let denom = 1.0 + z * z / n;
@@ -195,7 +198,7 @@ pub fn wilson_95(k: u64, n: u64) -> [f64; 2] {
     } else {
         (centre - half).max(0.0)
     };
-    let hi = if k as f64 == n {
+    let hi = if k >= count {
         1.0
     } else {
         (centre + half).min(1.0)
@@ -215,10 +218,11 @@ mod tests {
             assert_eq!(wilson_95(0, n)[0], 0.0);
             assert_eq!(wilson_95(n, n)[1], 1.0);
         }
-        // Interior counts as the formula gives: 50 of 100, the same
-        // expressions evaluated in Python (2026-12-22) give
-        // 0.4038315303659956 and 0.5961684696340044; 1e-12 allows for
-        // a different order of rounding.
+        // Interior counts against an independent implementation:
+        // statsmodels 0.15.0, proportion_confint(50, 100, alpha=0.05,
+        // method="wilson") = (0.4038315303659956, 0.5961684696340044)
+        // (run 2026-12-22); 1e-12 allows for a different order of rounding.
+        // (Its 0 of 100 gives a lower end of exactly 0.0 too.)
         let [lo, hi] = wilson_95(50, 100);
         approx::assert_abs_diff_eq!(lo, 0.403_831_530_365_995_6, epsilon = 1e-12);
         approx::assert_abs_diff_eq!(hi, 0.596_168_469_634_004_4, epsilon = 1e-12);

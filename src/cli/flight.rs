@@ -164,6 +164,13 @@ fn table(s: &FlightSummary) -> String {
                         c.point, c.time_s, n.time_s, n.lean_rad
                     );
                 }
+                Some(c) if n.reason == NoLandingReason::NoTouchdown => {
+                    let _ = writeln!(
+                        out,
+                        "no landing: no touchdown found after {:.4} s (lean {:+.4} rad, phase {:?}); the {} reached the floor at {:.4} s",
+                        n.time_s, n.lean_rad, n.phase, c.point, c.time_s
+                    );
+                }
                 Some(c) => {
                     let _ = writeln!(
                         out,

@@ -80,8 +80,10 @@
 //! axis: the landing model's `θ0` (CM at `(−r sin θ0, r cos θ0)` from the
 //! ankle), counted from the upright of the last turn, not wrapped. A
 //! touchdown before the body is rigid in its landing shape, or with
-//! `|θ0| > π/2`, is not a landing ([`NoLandingReason`]). Other body parts
-//! (head, hands) touching the floor first are not considered.
+//! `|θ0| > π/2`, is not a landing ([`NoLandingReason`]). The reason is the
+//! ankle's; where such a flight first meets the floor with any part of the
+//! stick figure (its head, say) is [`Flight::floor_contact`], and its
+//! trajectory ends there ([`Flight::end_s`]).
 //!
 //! # Forward somersaults
 //!
@@ -1138,7 +1140,8 @@ impl Flight {
     /// at or before `before_s`, having been clear of it: the first time its
     /// lowest point (toe, heel, ankle, knee, hip, shoulder, elbow, hand or
     /// head top, [`Flight::pose_at`]) reaches `y = 0`, and which point;
-    /// `None` if it stays clear. For a flight that is not a landing this is
+    /// `None` if it never comes clear of the floor, or is not down on it
+    /// again by `before_s`. For a flight that is not a landing this is
     /// where it ends: a body half a turn short or rotated past the upright
     /// meets the floor with its head, hands or back before the ankle comes
     /// down. The lowest point is scanned every [`FLOOR_SCAN_STEP_S`] and the
@@ -1169,7 +1172,7 @@ impl Flight {
         };
         let height = |t: f64| lowest(t).0;
         let steps = (before_s / FLOOR_SCAN_STEP_S).ceil() as usize;
-        let (mut clear, mut prev) = (false, 0.0);
+        let (mut clear, mut prev) = (height(0.0) > 0.0, 0.0);
         for k in 1..=steps {
             let t = (k as f64 * FLOOR_SCAN_STEP_S).min(before_s);
             if height(t) > 0.0 {

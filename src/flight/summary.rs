@@ -138,7 +138,8 @@ pub struct FlightSummary {
     /// For a flight that is not a landing, when and with which point the
     /// body first met the floor ([`Flight::floor_contact`]; the trajectory
     /// ends there), `{"time_s", "point"}`; `null` for a landing, or if the
-    /// body never came clear of the floor.
+    /// body never came clear of the floor or was not down on it again by the
+    /// no-landing time.
     pub floor_contact: Option<FloorContact>,
     /// Whether the landing sticks (false when not a landing).
     pub balanced: bool,

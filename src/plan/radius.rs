@@ -49,8 +49,10 @@
 //! [`Radius::Unbounded`] only when no input is uncertain (every σ = 0: then
 //! neither `θ0'` nor an edge moves); [`Radius::Failed`] when a standard
 //! deviation is not finite, or no start gave an accepted design point (the
-//! reason of the last failure), or no sampled ray fell; otherwise
-//! [`Radius::Finite`] with a finite `sigma`.
+//! reason of the last failure), or (the conic radius) a sampled ray still
+//! falls more than 0.5 % inside it after the rounds (`conic_outcome`), or
+//! (the sampled radius) no sampled ray fell; otherwise [`Radius::Finite`]
+//! with a finite `sigma`. A failed radius ranks below every finite one.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
@@ -162,19 +164,7 @@ impl Perturbed<'_> {
                 consider(design_point(&|u| d(side, u), start), &mut conic);
             }
         }
-        // A design point farther than a sampled ray's first fall after every
-        // round is a search that failed, not a radius (issue 7, defect 4).
-        let conic = match (conic, sampled) {
-            (Some((kc, _)), Some(ks)) if ks < kc * (1.0 - AGREE) => Radius::Failed {
-                reason: format!(
-                    "the design-point search stopped at {} σ, beyond a sampled ray's first fall at {} σ, after {ROUNDS} rounds",
-                    crate::fmt::num(kc),
-                    crate::fmt::num(ks)
-                ),
-            },
-            (Some((sigma, _)), _) => Radius::Finite { sigma },
-            (None, _) => Radius::Failed { reason: failure },
-        };
+        let conic = conic_outcome(conic.map(|(k, _)| k), sampled, failure);
         let sampled = match sampled {
             Some(sigma) if sigma.is_finite() => Radius::Finite { sigma },
             _ => Radius::Failed {
@@ -285,6 +275,26 @@ impl Perturbed<'_> {
     fn sticks_fast(&self, c: Choice, u: &[f64; 5]) -> bool {
         self.apply(c, u)
             .is_some_and(|(td, theta0)| td.balances(theta0))
+    }
+}
+
+/// The conic radius of a target from its smallest accepted design-point
+/// distance `conic` (`None`: no start gave one, `failure` the last
+/// reason) and the sampled radius `sampled`: a design point farther than a
+/// sampled ray's first fall by more than [`AGREE`] after every round is a
+/// search that failed, not a radius, since the fall proves the true radius
+/// smaller (issue 7, defect 4; docs/model.md §6.5).
+fn conic_outcome(conic: Option<f64>, sampled: Option<f64>, failure: String) -> Radius {
+    match (conic, sampled) {
+        (Some(kc), Some(ks)) if ks < kc * (1.0 - AGREE) => Radius::Failed {
+            reason: format!(
+                "the design-point search stopped at {} σ, beyond a sampled ray's first fall at {} σ, after {ROUNDS} rounds",
+                crate::fmt::num(kc),
+                crate::fmt::num(ks)
+            ),
+        },
+        (Some(sigma), _) => Radius::Finite { sigma },
+        (None, _) => Radius::Failed { reason: failure },
     }
 }
 
@@ -429,6 +439,33 @@ fn socp_step(wk: &[f64; 5], g: &[f64; 5], rhs: f64, half_box: f64) -> Result<[f6
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A conic radius is kept when no sampled ray falls more than 0.5 %
+    /// inside it ([`AGREE`]), and is a failure naming both numbers when one
+    /// does; no design point at all keeps the search's own reason.
+    #[test]
+    fn a_conic_radius_beyond_a_sampled_fall_is_a_failure() {
+        let none = || "no start reached a boundary".to_string();
+        assert_eq!(
+            conic_outcome(Some(2.0), Some(2.0 * (1.0 - 0.4 * AGREE)), none()),
+            Radius::Finite { sigma: 2.0 }
+        );
+        assert_eq!(
+            conic_outcome(Some(2.0), None, none()),
+            Radius::Finite { sigma: 2.0 }
+        );
+        match conic_outcome(Some(2.566), Some(0.176), none()) {
+            Radius::Failed { reason } => assert!(
+                reason.contains("2.566 σ") && reason.contains("0.176 σ"),
+                "{reason}"
+            ),
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(
+            conic_outcome(None, Some(1.0), none()),
+            Radius::Failed { reason: none() }
+        );
+    }
     use crate::plan::{Objective, PlanSettings};
     use crate::problem::Problem;
 

@@ -1782,7 +1782,9 @@ impl Reader<'_> {
                     "a take-off with the body on or above the floor: in the take-off shape at trunk_angle_rad = {} its lowest point is {} m below the CM, so cm_height_m must be at least {} m",
                     num(trunk_angle_rad),
                     num(super::round6(cm_height_m - lowest)),
-                    num(super::round6(cm_height_m - lowest - TAKEOFF_BELOW_FLOOR_M))
+                    // Rounded up to the micrometre, so that the height
+                    // shown is itself allowed.
+                    num(((cm_height_m - lowest - TAKEOFF_BELOW_FLOOR_M + 1e-9) * 1e6).ceil() / 1e6)
                 ),
             ));
         }

@@ -1115,10 +1115,11 @@ fn flight_and_body_help_offer_only_the_formats_they_write() {
 
 /// A take-off CM so low that the body starts in the floor (`cm_height_m =
 /// 0.01` flew, a "falls forward" verdict for a body 0.9 m under the floor;
-/// the sweep of 2026-12-22) is refused, naming the least height; the
-/// example's own 1.05 m, and 0.9 m, fly. The least height is the take-off
-/// pose's depth below the CM (0.948 m for this shape and trunk angle, from
-/// the refusal) less the 5 cm allowed.
+/// the sweep of 2026-12-22) is refused, naming the least height. The least
+/// height is checked as a boundary: the height the message gives loads, and
+/// 2 µm less (twice its rounding) is refused. It lies between 0.85 and 0.95
+/// m: the stick figure of the paper gymnast, arms up and leaning 0.345 rad,
+/// reaches about 0.95 m below its CM, less the 5 cm allowed.
 #[test]
 fn a_take_off_with_the_body_in_the_floor_is_refused() {
     use crate::common::{edited, landing, stderr_with, stdout_ok};
@@ -1126,21 +1127,32 @@ fn a_take_off_with_the_body_in_the_floor_is_refused() {
         std::fs::read_to_string("problems/flight/floor-double-back-tuck.toml").expect("committed");
     let dir = tempfile::tempdir().expect("tempdir");
     let file = dir.path().join("low.toml");
-    std::fs::write(
-        &file,
-        edited(&text, &[("cm_height_m = 1.05", "cm_height_m = 0.01")]),
-    )
-    .expect("write");
+    let at = |h: f64| {
+        std::fs::write(
+            &file,
+            edited(
+                &text,
+                &[("cm_height_m = 1.05", &format!("cm_height_m = {h}"))],
+            ),
+        )
+        .expect("write");
+    };
+    at(0.01);
     let err = stderr_with(landing().arg("flight").arg(&file), 2);
     assert!(
-        err.contains("low.toml: key `takeoff.cm_height_m` = 0.01: expected a take-off with the body on or above the floor")
-            && err.contains("must be at least 0.898331 m"),
+        err.contains("low.toml: key `takeoff.cm_height_m` = 0.01: expected a take-off with the body on or above the floor"),
         "{err}"
     );
-    std::fs::write(
-        &file,
-        edited(&text, &[("cm_height_m = 1.05", "cm_height_m = 0.9")]),
-    )
-    .expect("write");
+    let least: f64 = err
+        .split("must be at least ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|x| x.parse().ok())
+        .expect("the least height");
+    assert!(least > 0.85 && least < 0.95, "{least}");
+    at(least);
     stdout_ok(landing().arg("flight").arg(&file));
+    at(least - 2e-6);
+    let err = stderr_with(landing().arg("flight").arg(&file), 2);
+    assert!(err.contains("must be at least"), "{err}");
 }

@@ -673,6 +673,41 @@ fn a_band_of_h_narrower_than_the_grid_is_found() {
     assert!(stick.stick_probability > 0.0);
 }
 
+/// The same for a forward somersault (H < 0, planned as its mirror image):
+/// the front tuck with H over [−100, −20] had no target (ran 2026-12-21);
+/// no grid point meets `open_s` [0.35, 0.45], so there is no refinement
+/// around one and the target must come from the band, which lies between
+/// the grid's −60 and −40 around the problem's own −49.9.
+#[test]
+fn a_band_of_h_is_found_for_a_forward_somersault() {
+    use crate::common::edited;
+    let text = std::fs::read_to_string("problems/flight/floor-front-tuck.toml").expect("committed");
+    let text = edited(
+        &text,
+        &[(
+            "angular_momentum_kg_m2_s = -49.9",
+            "angular_momentum_kg_m2_s = [-100, -20]",
+        )],
+    );
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("front.toml");
+    std::fs::write(&file, text).expect("write");
+    let problem = Problem::from_file(&file).expect("loads");
+    let mut settings = PlanSettings::new(problem.model.balance_rule);
+    settings.samples = 1000;
+    let plan = plan_flight(&problem, &settings).expect("a flight plan");
+    let stick = plan
+        .targets
+        .iter()
+        .find(|t| t.optimises == Some(Objective::StickProbability))
+        .expect("a stick target: the band is found");
+    let h = stick.angular_momentum_kg_m2_s;
+    assert!(h > -60.0 && h < -40.0, "H {h} outside the band");
+    let iv = stick.opening_interval.expect("in a window interval");
+    assert!(iv.open_min_s <= stick.open_s && stick.open_s <= iv.open_max_s);
+    assert!(stick.stick_probability > 0.0);
+}
+
 /// With `H` ranged over [60, 70], every point of the search is
 /// under-rotated: "no target" says that only the search's points were
 /// looked at (not "no opening time sticks"), and which band is not ruled
@@ -688,7 +723,9 @@ fn no_target_with_a_ranged_h_says_what_was_searched() {
     assert!(out.contains("no target: "), "{out}");
     assert!(
         out.contains("point of the search")
-            && out.contains("miss on the same side is not ruled out")
+            && out.contains(
+                "other bands (of s, or sticking only at other opening times) are not ruled out"
+            )
             && !out.contains("no opening time in it sticks"),
         "{out}"
     );
