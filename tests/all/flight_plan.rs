@@ -639,6 +639,19 @@ fn floor_double_back_ranged(h: &str) -> (tempfile::TempDir, std::path::PathBuf) 
     (dir, file)
 }
 
+/// The stick target of the flight plan of the problem file `file` on 1000
+/// samples (the default seed), which must exist.
+fn stick_target_on_1000_samples(file: &std::path::Path) -> landing::plan::flight::FlightTarget {
+    let problem = Problem::from_file(file).expect("loads");
+    let mut settings = PlanSettings::new(problem.model.balance_rule);
+    settings.samples = 1000;
+    let plan = plan_flight(&problem, &settings).expect("a flight plan");
+    plan.targets
+        .into_iter()
+        .find(|t| t.optimises == Some(Objective::StickProbability))
+        .expect("a stick target: the band is found")
+}
+
 /// The same sweep: with `H` ranged over [60, 130] the band of H whose
 /// openings meet the `open_s` range is about 4 kg m²/s wide, between the
 /// grid's 60 and 77.5 (under- and over-rotated there), and the plan said
@@ -648,15 +661,7 @@ fn floor_double_back_ranged(h: &str) -> (tempfile::TempDir, std::path::PathBuf) 
 #[test]
 fn a_band_of_h_narrower_than_the_grid_is_found() {
     let (_dir, file) = floor_double_back_ranged("[60, 130]");
-    let problem = Problem::from_file(&file).expect("loads");
-    let mut settings = PlanSettings::new(problem.model.balance_rule);
-    settings.samples = 1000;
-    let plan = plan_flight(&problem, &settings).expect("a flight plan");
-    let stick = plan
-        .targets
-        .iter()
-        .find(|t| t.optimises == Some(Objective::StickProbability))
-        .expect("a stick target: the band is found");
+    let stick = stick_target_on_1000_samples(&file);
     let h = stick.angular_momentum_kg_m2_s;
     assert!(h > 70.0 && h < 77.5, "H {h} outside the band");
     let iv = stick.opening_interval.expect("in a window interval");
@@ -692,15 +697,7 @@ fn a_band_of_h_is_found_for_a_forward_somersault() {
     let dir = tempfile::tempdir().expect("tempdir");
     let file = dir.path().join("front.toml");
     std::fs::write(&file, text).expect("write");
-    let problem = Problem::from_file(&file).expect("loads");
-    let mut settings = PlanSettings::new(problem.model.balance_rule);
-    settings.samples = 1000;
-    let plan = plan_flight(&problem, &settings).expect("a flight plan");
-    let stick = plan
-        .targets
-        .iter()
-        .find(|t| t.optimises == Some(Objective::StickProbability))
-        .expect("a stick target: the band is found");
+    let stick = stick_target_on_1000_samples(&file);
     let h = stick.angular_momentum_kg_m2_s;
     assert!(h > -60.0 && h < -40.0, "H {h} outside the band");
     let iv = stick.opening_interval.expect("in a window interval");
