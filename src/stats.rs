@@ -185,7 +185,7 @@ pub fn wilson_95(k: u64, n: u64) -> [f64; 2] {
         return [0.0, 1.0];
     }
     let z = 1.959_963_984_540_054;
-    let count = n;
+    let all = k == n;
     let n = n as f64;
     let p = k as f64 / n;
     let denom = 1.0 + z * z / n;
@@ -198,11 +198,7 @@ pub fn wilson_95(k: u64, n: u64) -> [f64; 2] {
     } else {
         (centre - half).max(0.0)
     };
-    let hi = if k >= count {
-        1.0
-    } else {
-        (centre + half).min(1.0)
-    };
+    let hi = if all { 1.0 } else { (centre + half).min(1.0) };
     [lo, hi]
 }
 

@@ -355,7 +355,25 @@ pub struct Pose {
     pub cm_m: [f64; 2],
 }
 
+/// The names of the body's outline points, in the order of
+/// [`Pose::points`] (which ends with the CM, inside the body).
+pub const OUTLINE_POINTS: [&str; 9] = [
+    "toe", "heel", "ankle", "knee", "hip", "shoulder", "elbow", "hand", "head top",
+];
+
 impl Pose {
+    /// The lowest outline point (every drawn point but the CM): its height
+    /// `y` (m) and its name ([`OUTLINE_POINTS`]); the first of equal
+    /// heights.
+    pub fn lowest(&self) -> (f64, &'static str) {
+        let points = self.points();
+        let (y, k) = points[..OUTLINE_POINTS.len()].iter().enumerate().fold(
+            (f64::INFINITY, 0),
+            |(y, k), (j, p)| if p[1] < y { (p[1], j) } else { (y, k) },
+        );
+        (y, OUTLINE_POINTS[k])
+    }
+
     /// Every drawn point (toe, heel, ankle, knee, hip, shoulder, elbow,
     /// hand, head top, CM), for bounding boxes of figures.
     pub fn points(&self) -> [[f64; 2]; 10] {

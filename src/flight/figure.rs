@@ -61,7 +61,7 @@ pub fn flight_svg(
 ) -> String {
     let arrival = flight.fly_unchecked(takeoff, open_s);
     let landed = matches!(arrival, Arrival::Touchdown(_));
-    let end_s = flight.end_s(takeoff, open_s);
+    let end_s = flight.end_of(&arrival, takeoff, open_s);
     let step = if every_s.is_finite() && every_s > 0.0 {
         every_s
     } else {

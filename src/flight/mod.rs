@@ -298,13 +298,6 @@ pub enum Phase {
 /// a point coming down at 5 m/s takes to pass 0.25 m.
 pub const FLOOR_SCAN_STEP_S: f64 = 0.005;
 
-/// The stick figure's points [`Flight::floor_contact`] watches, in the
-/// order of [`crate::body::Pose::points`] (its CM, last there, is not a
-/// point of the body's outline).
-const FLOOR_POINTS: [&str; 9] = [
-    "toe", "heel", "ankle", "knee", "hip", "shoulder", "elbow", "hand", "head top",
-];
-
 /// Where and when a flight that is not a landing first met the floor
 /// ([`Flight::floor_contact`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -1138,8 +1131,8 @@ impl Flight {
 
     /// When the stick figure first comes down to the floor after take-off,
     /// at or before `before_s`, having been clear of it: the first time its
-    /// lowest point (toe, heel, ankle, knee, hip, shoulder, elbow, hand or
-    /// head top, [`Flight::pose_at`]) reaches `y = 0`, and which point;
+    /// lowest point ([`Pose::lowest`]: toe, heel, ankle, knee, hip,
+    /// shoulder, elbow, hand or head top) reaches `y = 0`, and which point;
     /// `None` if it never comes clear of the floor, or is not down on it
     /// again by `before_s`. For a flight that is not a landing this is
     /// where it ends: a body half a turn short or rotated past the upright
@@ -1157,19 +1150,7 @@ impl Flight {
         if !(before_s.is_finite() && before_s > 0.0) {
             return None;
         }
-        let lowest = |t: f64| -> (f64, usize) {
-            let points = self.pose_at(takeoff, open_s, t).points();
-            points[..FLOOR_POINTS.len()].iter().enumerate().fold(
-                (f64::INFINITY, 0),
-                |(y, k), (j, p)| {
-                    if p[1] < y {
-                        (p[1], j)
-                    } else {
-                        (y, k)
-                    }
-                },
-            )
-        };
+        let lowest = |t: f64| self.pose_at(takeoff, open_s, t).lowest();
         let height = |t: f64| lowest(t).0;
         let steps = (before_s / FLOOR_SCAN_STEP_S).ceil() as usize;
         let (mut clear, mut prev) = (height(0.0) > 0.0, 0.0);
@@ -1181,7 +1162,7 @@ impl Flight {
                 let time_s = crate::roots::brent(height, prev, t, 1e-12).unwrap_or(t);
                 return Some(FloorContact {
                     time_s,
-                    point: FLOOR_POINTS[lowest(time_s).1],
+                    point: lowest(time_s).1,
                 });
             }
             prev = t;
@@ -1194,7 +1175,13 @@ impl Flight {
     /// reached the floor ([`Flight::floor_contact`]), else the time of its
     /// non-landing. The trajectory and the stick-figure strip end there.
     pub fn end_s(&self, takeoff: &Takeoff, open_s: f64) -> f64 {
-        match self.fly_unchecked(takeoff, open_s) {
+        self.end_of(&self.fly_unchecked(takeoff, open_s), takeoff, open_s)
+    }
+
+    /// [`Flight::end_s`] of a flight already flown, `arrival` being its
+    /// [`Flight::fly_unchecked`].
+    pub fn end_of(&self, arrival: &Arrival, takeoff: &Takeoff, open_s: f64) -> f64 {
+        match arrival {
             Arrival::Touchdown(t) => t.time_s,
             Arrival::NoLanding(n) => self
                 .floor_contact(takeoff, open_s, n.time_s)

@@ -1768,12 +1768,7 @@ impl Reader<'_> {
         // The body at take-off stands on the floor or above it: a CM lower
         // than the take-off shape allows puts the body in the floor (the
         // flight's floor contact is then never found).
-        let lowest = flight
-            .pose_at(&takeoff_state, open_s, 0.0)
-            .points()
-            .iter()
-            .map(|p| p[1])
-            .fold(f64::INFINITY, f64::min);
+        let (lowest, _) = flight.pose_at(&takeoff_state, open_s, 0.0).lowest();
         if lowest < -TAKEOFF_BELOW_FLOOR_M {
             return Err(self.invalid(
                 "takeoff.cm_height_m",
