@@ -3,26 +3,32 @@
 //! angles that stick, and the landing model's `θ0` window at a touchdown.
 //!
 //! The score of a control value is the landing's balance margin (J) when
-//! the flight is a landing, and a large negative constant otherwise. It is
-//! continuous while the flight is a landing; it jumps where the touchdown
-//! becomes "still opening" or changes half-turn, and where the impact has
-//! no root. Scanning on a uniform grid and refining every change of the
-//! verdict with Brent's method ([`crate::roots::edge`], which converges on a
-//! jump as on a root, being bracketed) finds both kinds of edge. An interval
-//! narrower than the grid step that falls between two grid points is missed:
-//! the default step (1 ms of `open_s`, 1 mrad of trunk angle) is well below
-//! the windows met (tens of ms; see the tests).
+//! the flight is a landing, and −∞ otherwise. It is continuous while the
+//! flight is a landing; it jumps where the touchdown becomes "still
+//! opening" or changes half-turn, and where the impact has no root. The
+//! search is the landing window's full scan ([`crate::window::intervals`],
+//! docs/model.md §4.2, §11.6) on a uniform grid: every change of the verdict
+//! between grid points is refined ([`crate::roots::edge`]: Brent's method
+//! on a change of sign, bisection on the verdict beside a no-landing), and
+//! every sampled local maximum at or below zero is maximised on both its
+//! halves, so that an interval narrower than the grid step (1 ms of
+//! `open_s`, 1 mrad of trunk angle) lying between two grid points is found
+//! too. One is missed only if the margin has two maxima within one grid
+//! step there.
 
 use serde::Serialize;
 
 use super::error::check;
 use super::{Arrival, Flight, FlightError, LandingSettings, Takeoff, TouchdownState};
 use crate::roots;
+use crate::window::WindowSettings;
 
-/// Score of a flight that is not a landing (J): below every margin met (a
-/// margin is a few hundred J at most), finite so that Brent's interpolation
-/// stays finite.
-const NO_LANDING_SCORE_J: f64 = -1.0e4;
+/// Score of a flight that is not a landing: −∞, below every margin, so
+/// that the full scan takes no such sample for a local maximum (a plateau
+/// of no-landings would be searched cell by cell for nothing) and refines
+/// an edge between a landing and a no-landing by bisection on the verdict
+/// ([`crate::roots::edge`]).
+const NO_LANDING_SCORE_J: f64 = f64::NEG_INFINITY;
 
 /// The `open_s` range searched and how.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -154,7 +160,12 @@ impl TrunkAngleSearch {
 }
 
 /// Every interval of `x ∈ [lo, hi]` with `score(x) > 0`: `(min, max,
-/// cut_below, cut_above)`, and the evaluations spent.
+/// cut_below, cut_above)`, and the evaluations spent, by the landing
+/// window's full scan ([`crate::window::intervals`]) on a grid of step at
+/// most `step`, edges to `tol`: every sign change between grid points is
+/// refined, and every sampled local maximum at or below zero is maximised on
+/// both its halves, so that an interval narrower than the grid step that
+/// lies between two grid points is found too (module docs).
 fn positive_intervals(
     score: impl Fn(f64) -> f64,
     lo: f64,
@@ -162,32 +173,31 @@ fn positive_intervals(
     step: f64,
     tol: f64,
 ) -> (Vec<(f64, f64, bool, bool)>, u32) {
-    let evaluations = std::cell::Cell::new(0u32);
-    let f = |x: f64| {
-        evaluations.set(evaluations.get() + 1);
-        score(x)
+    let cells = (((hi - lo) / step).ceil() as usize).max(1);
+    let settings = WindowSettings {
+        theta0_lo_rad: lo,
+        theta0_hi_rad: hi,
+        scan_points: cells + 1,
+        edge_tol_rad: tol,
     };
-    let n = (((hi - lo) / step).ceil() as usize).max(1);
-    let xs: Vec<f64> = (0..=n)
-        .map(|i| lo + (hi - lo) * i as f64 / n as f64)
+    let (intervals, evaluations) = if lo < hi {
+        crate::window::intervals(score, &settings)
+    } else {
+        // One point: inside or not.
+        let inside = score(lo) > 0.0;
+        let iv = crate::window::Interval {
+            theta0_min_rad: lo,
+            theta0_max_rad: hi,
+            cut_below: true,
+            cut_above: true,
+        };
+        (if inside { vec![iv] } else { Vec::new() }, 1)
+    };
+    let out = intervals
+        .into_iter()
+        .map(|i| (i.theta0_min_rad, i.theta0_max_rad, i.cut_below, i.cut_above))
         .collect();
-    let inside: Vec<bool> = xs.iter().map(|&x| f(x) > 0.0).collect();
-    let mut out = Vec::new();
-    let mut start: Option<(f64, bool)> = inside[0].then_some((lo, true));
-    for i in 0..n {
-        if inside[i] != inside[i + 1] {
-            let e = roots::edge(f, xs[i], xs[i + 1], tol);
-            if inside[i + 1] {
-                start = Some((e, false));
-            } else if let Some((s, cut)) = start.take() {
-                out.push((s, e, cut, false));
-            }
-        }
-    }
-    if let Some((s, cut)) = start {
-        out.push((s, hi, cut, true));
-    }
-    (out, evaluations.get())
+    (out, evaluations)
 }
 
 impl Flight {
@@ -298,8 +308,8 @@ impl Flight {
         check(
             "trunk_angle_edge_tol_rad",
             search.edge_tol_rad,
-            |x| (1e-14..=1e-3).contains(&x),
-            "a tolerance in [1e-14, 1e-3] rad",
+            |x| (1e-14..=1e-6).contains(&x),
+            "a tolerance in [1e-14, 1e-6] rad",
         )?;
         let (iv, _) = positive_intervals(
             |phi0| {

@@ -7,6 +7,7 @@ mod body;
 mod body_problem;
 mod cli;
 mod common;
+mod control_windows;
 mod flight;
 mod flight_cli;
 mod flight_plan;
