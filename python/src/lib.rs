@@ -172,36 +172,20 @@ impl PlannerArgs {
     }
 }
 
-/// `ω0` must be reachable with `Icm` in `[Imin, Imax]`; the range ends are
-/// accepted as printed to 12 significant figures (the CLI's check and
-/// message, `landing::fmt::num` numbers).
+/// `ω0` reachable with `Icm` in `[Imin, Imax]`, `θ0` a lean in
+/// (-π/2, π/2): the library's checks, the CLI's ([`Problem::check_omega0`],
+/// [`Problem::check_theta0`]).
 fn check_omega0(problem: &Problem, omega0: f64, name: impl Fn() -> String) -> Result<f64, Error> {
-    let (lo, hi) = problem.omega0_range();
-    let slack = 1e-12 * hi;
-    if !omega0.is_finite() || omega0 < lo - slack || omega0 > hi + slack {
-        return Err(Error::Input(format!(
-            "{}: {} = {}: expected a value in [H/Imax, H/Imin] = [{}, {}] rad/s",
-            problem.source,
-            name(),
-            num(omega0),
-            num(lo),
-            num(hi)
-        )));
-    }
-    Ok(omega0.clamp(lo, hi))
+    problem
+        .check_omega0(omega0, &name())
+        .map_err(|e| Error::Input(e.to_string()))
 }
 
-/// `θ0` must be a lean in (-π/2, π/2) (the CLI's check and message).
+/// See [`check_omega0`].
 fn check_theta0(problem: &Problem, theta0: f64, name: impl Fn() -> String) -> Result<f64, Error> {
-    if !theta0.is_finite() || theta0.abs() >= std::f64::consts::FRAC_PI_2 {
-        return Err(Error::Input(format!(
-            "{}: {} = {}: expected a lean in (-π/2, π/2) rad",
-            problem.source,
-            name(),
-            num(theta0)
-        )));
-    }
-    Ok(theta0)
+    problem
+        .check_theta0(theta0, &name())
+        .map_err(|e| Error::Input(e.to_string()))
 }
 
 /// No impact root: a failure of the computation (the CLI's exit 1 message).

@@ -67,6 +67,23 @@ def test_omega0_just_outside_the_range_is_clamped_as_the_cli_does(cli):
         assert DOUBLE.evaluate([-0.1], w)["omega0_rad_s"][0] == end
 
 
+def test_a_forward_somersaults_range_ends_are_accepted_as_the_cli_does(cli):
+    # H < 0: both ends of the ω0 range are negative. The check is the
+    # library's, shared with the CLI (Problem::check_omega0); Python's own
+    # copy had a negative slack (1e-12·hi) and refused both ends.
+    path = str(PROBLEMS / "flight" / "floor-front-tuck.toml")
+    front = landing.Problem.from_file(path)
+    lo, hi = front.omega0_range
+    assert lo < hi < 0
+    for w, end in ((lo, lo), (hi, hi), (lo - 1e-13 * abs(lo), lo), (hi + 1e-13 * abs(hi), hi)):
+        got = front.evaluate(-0.1, w)
+        assert got["omega0_rad_s"] == end
+        assert got == cli.json("evaluate", path, "--theta0", "-0.1", "--omega0", repr(w))
+    with pytest.raises(landing.ProblemError) as e:
+        front.evaluate(-0.1, lo * (1 + 1e-9))
+    assert "[H/Imin, H/Imax]" in str(e.value)
+
+
 def message(excinfo):
     return str(excinfo.value)
 

@@ -31,14 +31,9 @@ pub struct Args {
 pub fn run(a: Args) -> Result<(), Failure> {
     let problem = load(&a.problem)?;
     let omega0 = check_omega0(&problem, a.omega0)?;
-    let half_pi = std::f64::consts::FRAC_PI_2;
-    if !a.theta0.is_finite() || a.theta0.abs() >= half_pi {
-        return Err(usage(anyhow!(
-            "{}: flag --theta0 = {}: expected a lean in (-π/2, π/2) rad",
-            problem.source,
-            num(a.theta0)
-        )));
-    }
+    problem
+        .check_theta0(a.theta0, "flag --theta0")
+        .map_err(|e| usage(anyhow!(e)))?;
     let rule = rule_of(&problem, a.rule);
     let td = Touchdown::from_omega0(&problem, rule, omega0);
     let e = td.evaluate(a.theta0).ok_or_else(|| {

@@ -4,7 +4,6 @@
 use anyhow::anyhow;
 use clap::{Args, ValueEnum};
 
-use landing::fmt::num;
 use landing::plan::{Objective, PlanSettings};
 use landing::{BalanceRule, Problem};
 
@@ -128,27 +127,10 @@ pub fn rule_of(problem: &Problem, rule: Option<Rule>) -> BalanceRule {
         .unwrap_or(problem.model.balance_rule)
 }
 
-/// `ω0` must be reachable with `Icm` in `[Imin, Imax]` (paper, "Methods").
+/// `ω0` must be reachable with `Icm` in `[Imin, Imax]` (paper, "Methods";
+/// [`Problem::check_omega0`]).
 pub fn check_omega0(problem: &Problem, omega0: f64) -> Result<f64, Failure> {
-    let (lo, hi) = problem.omega0_range();
-    // Accept the range ends as printed to 12 significant figures (both
-    // ends are negative for a forward somersault).
-    let slack = 1e-12 * lo.abs().max(hi.abs());
-    if !omega0.is_finite() || omega0 < lo - slack || omega0 > hi + slack {
-        // The range's ends in order: H/Imax is the lower for H > 0, the
-        // upper for a forward somersault's H < 0.
-        let ends = if problem.dismount.angular_momentum_kg_m2_s < 0.0 {
-            "[H/Imin, H/Imax]"
-        } else {
-            "[H/Imax, H/Imin]"
-        };
-        return Err(usage(anyhow!(
-            "{}: flag --omega0 = {}: expected a value in {ends} = [{}, {}] rad/s",
-            problem.source,
-            num(omega0),
-            num(lo),
-            num(hi)
-        )));
-    }
-    Ok(omega0.clamp(lo, hi))
+    problem
+        .check_omega0(omega0, "flag --omega0")
+        .map_err(|e| usage(anyhow!(e)))
 }

@@ -17,12 +17,14 @@ use thiserror::Error;
 use crate::balance::BalanceRule;
 
 mod body;
+mod checks;
 mod flight;
 mod read;
 
 pub use body::{
     BodyModel, NamedShape, ProblemBody, TouchdownShape, RADIUS_TABLE_ERROR_M, TABLE_POINTS,
 };
+pub use checks::ArgumentError;
 pub use flight::{FlightUncertainty, LandingShape, ProblemFlight};
 
 /// Why a problem file was rejected. Every variant names the file (a path or
