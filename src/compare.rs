@@ -306,6 +306,7 @@ pub fn csv(strategies: &[StrategyResult]) -> String {
         "rank",
         "status",
         "error",
+        "touchdown_plan",
         "theta0_rad",
         "theta0_deg",
         "omega0_rad_s",
@@ -349,6 +350,9 @@ pub fn csv(strategies: &[StrategyResult]) -> String {
             r.to_string(),
             s.status().to_string(),
             s.error().map(printable).unwrap_or_default(),
+            s.planned()
+                .map(|p| crate::output::touchdown_plan_kind(p.flight.is_some()).to_string())
+                .unwrap_or_default(),
             f(|t| t.theta0_rad),
             f(|t| t.theta0_deg),
             f(|t| t.omega0_rad_s),

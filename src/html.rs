@@ -149,25 +149,30 @@ pub fn page(entry: &Entry) -> Result<String, PlotError> {
                 );
             }
             None => {
+                let own = &f.baseline;
                 let _ = writeln!(
                     s,
-                    "<p><b>No technique target:</b> no opening time in the range {}–{} s sticks.</p>",
+                    "<p><b>No technique target:</b> no opening time in the range {}–{} s sticks. \
+                     Her own technique (open at {:.1} ms) sticks {:.1} % of the time: its nominal flight {}.</p>",
                     num(f.open_range_s[0]),
-                    num(f.open_range_s[1])
+                    num(f.open_range_s[1]),
+                    1e3 * own.open_s,
+                    100.0 * own.stick_probability,
+                    verdict_words(own.verdict)
                 );
             }
         }
+        flight_section(&mut s, r, f);
     }
-    let lead = if r.flight.is_some() {
-        "Landing plan of the derived touchdown state"
-    } else {
-        "Recommended"
-    };
-    match plan.targets.first() {
-        Some(best) => {
+    // A flight problem's touchdown-state plan is a hypothesis (the state
+    // derived from its take-off, if she reached it), never the headline.
+    match (plan.targets.first(), &r.flight) {
+        (Some(best), Some(f)) => {
             let _ = writeln!(
                 s,
-                "<p><b>{lead}:</b> {} (95 % interval {:.1}–{:.1} %)</p>",
+                "<h2>If she reached this touchdown (a hypothesis)</h2><p>{}. Her chance is the flight plan's above. \
+                 <b>If she reached it:</b> {} (95 % interval {:.1}–{:.1} %)</p>",
+                derived_caveat(f),
                 escape(&crate::output::recommendation(
                     best,
                     r.problem.gymnast.inertia_max_kg_m2
@@ -176,13 +181,22 @@ pub fn page(entry: &Entry) -> Result<String, PlotError> {
                 100.0 * best.stick_probability_ci95[1]
             );
         }
-        None => {
-            let _ = writeln!(s, "<p><b>No target:</b> no balanceable landing exists for this gymnast and dismount.</p>");
+        (Some(best), None) => {
+            let _ = writeln!(
+                s,
+                "<p><b>Recommended:</b> {} (95 % interval {:.1}–{:.1} %)</p>",
+                escape(&crate::output::recommendation(
+                    best,
+                    r.problem.gymnast.inertia_max_kg_m2
+                )),
+                100.0 * best.stick_probability_ci95[0],
+                100.0 * best.stick_probability_ci95[1]
+            );
         }
-    }
-
-    if let Some(f) = &r.flight {
-        flight_section(&mut s, r, f);
+        (None, _) => {
+            let _ = writeln!(s, "<p><b>No target:</b> no balanceable landing exists for this gymnast and dismount{}.</p>",
+                if r.flight.is_some() { " at the derived touchdown state" } else { "" });
+        }
     }
 
     // Figures: the band with the targets (Fig. 4), width and time (Figs. 8–9).
@@ -277,6 +291,36 @@ pub fn page(entry: &Entry) -> Result<String, PlotError> {
     Ok(s)
 }
 
+/// A flight's verdict in words ("sticks", "falls forward", "does not land
+/// (floor before last half turn)").
+fn verdict_words(v: crate::flight::Verdict) -> String {
+    use crate::flight::Verdict;
+    match v {
+        Verdict::Stuck => "sticks".to_string(),
+        Verdict::FallsForward => "falls forward".to_string(),
+        Verdict::FallsBackward => "falls backward".to_string(),
+        Verdict::NoLanding(r) => format!("does not land ({})", r.as_str().replace('_', " ")),
+    }
+}
+
+/// What a flight problem's touchdown-state plan is: the plan of the
+/// touchdown state derived from the problem (docs/model.md §11.8), a
+/// hypothesis, and whether her own technique's nominal flight reaches a
+/// touchdown at all.
+fn derived_caveat(f: &FlightPlan) -> String {
+    let own = match f.baseline.verdict {
+        crate::flight::Verdict::NoLanding(_) => format!(
+            "; her own technique's nominal flight {}, so it does not reach this touchdown",
+            verdict_words(f.baseline.verdict)
+        ),
+        _ => String::new(),
+    };
+    format!(
+        "The landing plan of the touchdown state derived from the problem's take-off and landing shape \
+         (docs/model.md §11.8), not of her flight{own}"
+    )
+}
+
 /// A flight problem's section: its flight plan (the gymnast's own controls,
 /// every sample flown), the flight strip at the best target and the table.
 fn flight_section(s: &mut String, r: &ProblemReport, f: &FlightPlan) {
@@ -284,8 +328,9 @@ fn flight_section(s: &mut String, r: &ProblemReport, f: &FlightPlan) {
     let _ = writeln!(
         s,
         "<p>This problem starts at take-off (<code>[takeoff]</code>): every Monte Carlo sample flies \
-         from a perturbed take-off and opening time to its touchdown. The landing-plan sections below \
-         are for its derived touchdown state (docs/model.md §11.8).</p>"
+         from a perturbed take-off and opening time to its touchdown: its stick % is her chance. The \
+         landing-plan sections below (\"if she reached this touchdown\") are a hypothesis: the plan of \
+         its derived touchdown state (docs/model.md §11.8).</p>"
     );
     let best = f.targets.first().unwrap_or(&f.baseline);
     if let Some(svg) = crate::compare::flight_strip(&r.problem, best, &r.problem.name) {
@@ -358,6 +403,11 @@ pub struct SummaryRow {
     pub error: Option<String>,
     /// The problem's `name`.
     pub name: Option<String>,
+    /// What the touchdown-state columns (`theta0_rad` … `shape`) plan:
+    /// `"given"`, the problem's own touchdown state; `"hypothesis"`, a
+    /// flight problem's derived touchdown state (if she reached it; her
+    /// chance is `flight_stick_probability`).
+    pub touchdown_plan: Option<&'static str>,
     /// The best target's lean (rad).
     pub theta0_rad: Option<f64>,
     /// The same in degrees.
@@ -420,6 +470,7 @@ pub fn summary(entries: &[Entry]) -> Vec<SummaryRow> {
                 status: status.to_string(),
                 error,
                 name: r.map(|r| r.plan.problem.clone()),
+                touchdown_plan: r.map(|r| crate::output::touchdown_plan_kind(r.flight.is_some())),
                 theta0_rad: f(|t| t.theta0_rad),
                 theta0_deg: f(|t| t.theta0_deg),
                 icm_kg_m2: f(|t| t.icm_kg_m2),
@@ -454,6 +505,7 @@ pub fn summary_csv(rows: &[SummaryRow]) -> String {
         "status",
         "error",
         "name",
+        "touchdown_plan",
         "theta0_rad",
         "theta0_deg",
         "icm_kg_m2",
@@ -483,6 +535,7 @@ pub fn summary_csv(rows: &[SummaryRow]) -> String {
             r.status.clone(),
             r.error.as_deref().map(printable).unwrap_or_default(),
             r.name.as_deref().map(printable).unwrap_or_default(),
+            r.touchdown_plan.unwrap_or_default().to_string(),
             o(r.theta0_rad),
             o(r.theta0_deg),
             o(r.icm_kg_m2),
@@ -555,6 +608,20 @@ pub fn index(rows: &[SummaryRow]) -> String {
         None => "<td data-v=\"\"></td>".to_string(),
     };
     for r in rows {
+        // A flight problem's touchdown-state figures are a hypothesis: in
+        // parentheses, with a tooltip; her chance is the flight stick %.
+        let hypothesis = |c: String| {
+            if r.touchdown_plan == Some("hypothesis") && !c.starts_with("<td data-v=\"\">") {
+                c.replacen(
+                    "\">",
+                    "\" title=\"if she reached the derived touchdown (a hypothesis); her chance is the flight stick %\">(",
+                    1,
+                )
+                .replacen("</td>", ")</td>", 1)
+            } else {
+                c
+            }
+        };
         let label = r.name.clone().unwrap_or_else(|| r.input.clone());
         let class = if r.status == "error" {
             " class=\"err\""
@@ -580,8 +647,8 @@ pub fn index(rows: &[SummaryRow]) -> String {
             cell(r.timing_tolerance_s, 1e3, 2),
             cell(r.time_in_window_s, 1e3, 2),
             cell(r.robust_radius_sigma, 1.0, 3),
-            cell(r.stick_probability, 100.0, 2),
-            cell(r.baseline_stick_probability, 100.0, 2),
+            hypothesis(cell(r.stick_probability, 100.0, 2)),
+            hypothesis(cell(r.baseline_stick_probability, 100.0, 2)),
             r.shape.map_or(String::new(), |t| num(t.s)),
             r.shape
                 .as_ref()
@@ -591,6 +658,14 @@ pub fn index(rows: &[SummaryRow]) -> String {
             cell(r.flight_baseline_stick_probability, 100.0, 2),
         );
     }
-    let _ = writeln!(s, "</tbody></table>\n{SORT_SCRIPT}</body></html>");
+    let _ = writeln!(s, "</tbody></table>");
+    if rows.iter().any(|r| r.touchdown_plan == Some("hypothesis")) {
+        let _ = writeln!(
+            s,
+            "<p>For a problem with a take-off (a flight problem) her chance is the <b>flight stick %</b>; \
+             its stick % in parentheses is a hypothesis: the plan of its derived touchdown state, if she reached it.</p>"
+        );
+    }
+    let _ = writeln!(s, "{SORT_SCRIPT}</body></html>");
     s
 }

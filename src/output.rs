@@ -881,6 +881,18 @@ pub fn flight_recommendation(best: &crate::plan::flight::FlightTarget) -> String
         )
 }
 
+/// The kind of a touchdown-state plan, as the CSV and JSON outputs label
+/// it: `"given"` for a problem that states its touchdown, `"hypothesis"`
+/// for a flight problem's derived touchdown state (the plan if she reached
+/// it; her chance is the flight plan's).
+pub fn touchdown_plan_kind(is_flight: bool) -> &'static str {
+    if is_flight {
+        "hypothesis"
+    } else {
+        "given"
+    }
+}
+
 /// A flight plan as a table for people: ms, degrees and percent.
 pub fn flight_plan_table(plan: &crate::plan::flight::FlightPlan) -> String {
     use crate::plan::flight::FlightTarget;

@@ -15,6 +15,7 @@ mod impact;
 mod plan;
 mod plan_hardening;
 mod problem;
+mod report_flight;
 mod reproduction;
 mod sweep;
 mod techniques;
