@@ -119,18 +119,16 @@ pub struct Evaluation {
 pub enum Outcome {
     /// Balances (margin > 0).
     Stuck,
-    /// Inside the model's domain and does not balance; falls backward (past
-    /// the heel) or forward, as the failing slack says.
-    Falls {
-        /// Past the heel.
-        backward: bool,
-    },
+    /// Inside the model's domain and does not balance; falls forward (past
+    /// the toe), as the failing slack says.
+    FallsForward,
+    /// The same, falling backward (past the heel).
+    FallsBackward,
     /// Outside the model's domain (`|θ0| ≥ π/2`, or `|θi| ≥ π/2` after
-    /// impact): a fall the way that lean leans (`θ < 0` forward).
-    Outside {
-        /// The lean is backward (`θ ≥ 0`).
-        backward: bool,
-    },
+    /// impact), leaning forward (`θ < 0`): a fall that way.
+    OutsideForward,
+    /// The same, leaning backward (`θ ≥ 0`).
+    OutsideBackward,
     /// A fall with no direction: `θ0` NaN, a touchdown number not finite,
     /// no impact root, or a margin that is not finite.
     Undefined,
@@ -141,6 +139,24 @@ impl Outcome {
     pub fn sticks(self) -> bool {
         self == Outcome::Stuck
     }
+
+    /// A fall inside the model's domain, backward (past the heel) or not.
+    pub fn falls(backward: bool) -> Outcome {
+        if backward {
+            Outcome::FallsBackward
+        } else {
+            Outcome::FallsForward
+        }
+    }
+
+    /// A fall outside the model's domain, leaning backward or not.
+    pub fn outside(backward: bool) -> Outcome {
+        if backward {
+            Outcome::OutsideBackward
+        } else {
+            Outcome::OutsideForward
+        }
+    }
 }
 
 /// The verdict of [`Touchdown::outcome`] from the slacks `s` and margin `m`
@@ -150,9 +166,7 @@ fn judge_outcome(s: &Slacks, m: f64, tol: f64) -> Option<Outcome> {
     if m > tol {
         Some(Outcome::Stuck)
     } else if m < -tol && (s.stop - s.other).abs() > 2.0 * tol {
-        Some(Outcome::Falls {
-            backward: s.falls_backward(),
-        })
+        Some(Outcome::falls(s.falls_backward()))
     } else {
         None
     }
@@ -762,9 +776,7 @@ impl Touchdown {
             return Outcome::Undefined;
         }
         if theta0_rad.abs() >= FRAC_PI_2 {
-            return Outcome::Outside {
-                backward: theta0_rad >= 0.0,
-            };
+            return Outcome::outside(theta0_rad >= 0.0);
         }
         if !self.finite {
             return Outcome::Undefined;
@@ -784,9 +796,7 @@ impl Touchdown {
             return Outcome::Undefined;
         }
         if theta_i.abs() >= FRAC_PI_2 {
-            return Outcome::Outside {
-                backward: theta_i >= 0.0,
-            };
+            return Outcome::outside(theta_i >= 0.0);
         }
         let s = self.body.slacks(self.rule, theta_i, omega_i);
         let m = s.margin();
@@ -795,9 +805,7 @@ impl Touchdown {
         } else if m > 0.0 {
             Outcome::Stuck
         } else {
-            Outcome::Falls {
-                backward: s.falls_backward(),
-            }
+            Outcome::falls(s.falls_backward())
         }
     }
 
@@ -1074,7 +1082,8 @@ mod tests {
             }
         }
         let side = |t: f64| match td.outcome_full(t) {
-            Outcome::Falls { backward } => Some(backward),
+            Outcome::FallsForward => Some(false),
+            Outcome::FallsBackward => Some(true),
             _ => None,
         };
         let points = thetas.clone();

@@ -15,6 +15,7 @@ use landing::report::{self, BatchError};
 use super::failure::{runtime, usage, Failure};
 use super::flags::{load, Format, PlannerFlags};
 use super::io::{input_files, out_names, to_stdout};
+use super::progress::Ticker;
 
 /// `landing compare` flags.
 #[derive(Debug, clap::Args)]
@@ -51,7 +52,9 @@ pub fn run(a: Args) -> Result<(), Failure> {
     }
     // Planned in parallel, each strategy isolated (landing::report).
     let settings = |p: &landing::Problem| a.planner.settings(p);
+    let ticker = Ticker::start(format!("compare: {} strategies", problems.len()));
     let strategies = report::compare(&problems, &settings);
+    ticker.stop();
     let text = match a.format {
         Format::Table => compare::table(&strategies),
         Format::Csv => compare::csv(&strategies),

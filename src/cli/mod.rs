@@ -15,6 +15,7 @@ mod flags;
 mod flight;
 mod io;
 mod plan;
+mod progress;
 mod report;
 mod reproduce;
 mod window;

@@ -14,7 +14,8 @@ use landing::plan::Plan;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format, PlannerFlags};
-use super::io::{input_files, out_file, out_file_named, same_target, Sink};
+use super::io::{input_files, one_line, out_file, out_file_named, same_target, Sink};
+use super::progress::Ticker;
 
 /// `landing plan` flags.
 #[derive(Debug, clap::Args)]
@@ -115,13 +116,21 @@ pub fn run(a: Args) -> Result<(), Failure> {
         check_objective(p, &a.planner.settings(p)).map_err(usage)?;
     }
     let mut plans: Vec<AnyPlan> = Vec::with_capacity(problems.len());
-    for p in &problems {
+    for (k, p) in problems.iter().enumerate() {
         let settings = a.planner.settings(p);
-        plans.push(if p.flight.is_some() {
+        let ticker = Ticker::start(format!(
+            "plan [{}/{}] {}",
+            k + 1,
+            problems.len(),
+            one_line(&p.source)
+        ));
+        let plan = if p.flight.is_some() {
             AnyPlan::Flight(Box::new(plan_flight(p, &settings).map_err(usage)?))
         } else {
             AnyPlan::Landing(Box::new(planner::plan(p, &settings)))
-        });
+        };
+        ticker.stop();
+        plans.push(plan);
     }
     let text = match format {
         Format::Json if plans.len() == 1 => output::json(&plans[0]),

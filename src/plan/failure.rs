@@ -75,12 +75,12 @@ impl From<Outcome> for SampleClass {
         };
         match o {
             Outcome::Stuck => SampleClass::Stuck,
-            Outcome::Falls { backward } => SampleClass::Falls {
-                fall: fall(backward),
+            Outcome::FallsForward | Outcome::FallsBackward => SampleClass::Falls {
+                fall: fall(o == Outcome::FallsBackward),
                 outside_domain: false,
             },
-            Outcome::Outside { backward } => SampleClass::Falls {
-                fall: fall(backward),
+            Outcome::OutsideForward | Outcome::OutsideBackward => SampleClass::Falls {
+                fall: fall(o == Outcome::OutsideBackward),
                 outside_domain: true,
             },
             Outcome::Undefined => SampleClass::Unclassified,
@@ -177,6 +177,11 @@ pub(crate) struct Tally {
 }
 
 impl Tally {
+    /// Samples that stick.
+    pub(crate) fn stuck(&self) -> u64 {
+        self.stuck
+    }
+
     /// Count one sample.
     pub(crate) fn add(mut self, c: SampleClass) -> Tally {
         match c {

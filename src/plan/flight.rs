@@ -385,32 +385,32 @@ impl<'p> Model<'p> {
         }
     }
 
-    /// The classes of `c` on the draws `u`, in order.
-    fn classes(&self, c: Choice, u: &[[f64; 5]]) -> Vec<SampleClass> {
+    /// The tally of `c`'s classes on the draws `range` of `samples`, run by
+    /// run ([`Samples::for_each_run`]): no per-sample class is kept.
+    fn tally(&self, c: Choice, samples: &Samples, range: std::ops::Range<usize>) -> Tally {
+        let n = range.end.min(samples.len()).saturating_sub(range.start);
         let Some(flight) = self.flight_of(c.s) else {
-            return vec![SampleClass::Unclassified; u.len()];
+            return (0..n).fold(Tally::default(), |t, _| t.add(SampleClass::Unclassified));
         };
         let base = self.takeoff(c.h);
-        self.flown
-            .fetch_add(u.len() as u64, AtomicOrdering::Relaxed);
-        u.par_iter()
-            .with_min_len(CHUNK)
-            .map(|u| self.sample(&flight, &base, c.open, u))
-            .collect()
+        self.flown.fetch_add(n as u64, AtomicOrdering::Relaxed);
+        let mut tally = Tally::default();
+        samples.for_each_run(range, |_, run| {
+            let part = run
+                .par_iter()
+                .with_min_len(CHUNK)
+                .fold(Tally::default, |t, u| {
+                    t.add(self.sample(&flight, &base, c.open, u))
+                })
+                .reduce(Tally::default, Tally::merge);
+            tally = std::mem::take(&mut tally).merge(part);
+        });
+        tally
     }
 
-    /// How many of the draws `u` stick at `c`.
-    fn count(&self, c: Choice, u: &[[f64; 5]]) -> u64 {
-        let Some(flight) = self.flight_of(c.s) else {
-            return 0;
-        };
-        let base = self.takeoff(c.h);
-        self.flown
-            .fetch_add(u.len() as u64, AtomicOrdering::Relaxed);
-        u.par_iter()
-            .with_min_len(CHUNK)
-            .filter(|u| self.sample(&flight, &base, c.open, u) == SampleClass::Stuck)
-            .count() as u64
+    /// How many of the draws `range` of `samples` stick at `c`.
+    fn count(&self, c: Choice, samples: &Samples, range: std::ops::Range<usize>) -> u64 {
+        self.tally(c, samples, range).stuck()
     }
 
     /// The nominal opening window at `(s, h)` over the window range (empty
@@ -508,8 +508,8 @@ impl<'p> Model<'p> {
         Some(0.5 * (edge(inside, a) + edge(inside, b)))
     }
 
-    /// The figures of `c` given its classes on all samples.
-    fn target(&self, c: Choice, classes: &[SampleClass]) -> FlightTarget {
+    /// The figures of `c` given its tally on all samples.
+    fn target(&self, c: Choice, tally: &Tally) -> FlightTarget {
         let window = self.window(c.s, c.h);
         let interval = window
             .iter()
@@ -520,13 +520,8 @@ impl<'p> Model<'p> {
         let nominal = flight
             .as_ref()
             .map(|f| f.fly_and_land_unchecked(&takeoff, c.open, &self.landing));
-        let tally = classes
-            .par_iter()
-            .with_min_len(4096)
-            .fold(Tally::default, |t, &k| t.add(k))
-            .reduce(Tally::default, Tally::merge);
         let split = tally.split(takeoff.angular_momentum_kg_m2_s);
-        let n = classes.len() as u64;
+        let n = split.samples;
         let landing_shape = flight
             .as_ref()
             .map_or(Shape::STRAIGHT, |f| f.technique().landing_shape);
@@ -561,10 +556,11 @@ impl<'p> Model<'p> {
     }
 }
 
-/// Outcomes on all samples, each distinct choice evaluated once.
+/// Outcomes on all samples, each distinct choice evaluated once (its tally:
+/// the plan needs counts only).
 struct Evaluated {
     choices: Vec<Choice>,
-    classes: Vec<Vec<SampleClass>>,
+    tallies: Vec<Tally>,
     /// Evaluated choices whose `open_s` lies in a clipped interval: the
     /// stick target is the best of them.
     in_window: Vec<(usize, Clipped)>,
@@ -575,16 +571,13 @@ impl Evaluated {
         if let Some(k) = self.choices.iter().position(|x| *x == c) {
             return k;
         }
-        self.classes.push(model.classes(c, samples.draws()));
+        self.tallies.push(model.tally(c, samples, 0..samples.len()));
         self.choices.push(c);
         self.choices.len() - 1
     }
 
-    fn stuck(&self, k: usize) -> usize {
-        self.classes[k]
-            .iter()
-            .filter(|&&c| c == SampleClass::Stuck)
-            .count()
+    fn stuck(&self, k: usize) -> u64 {
+        self.tallies[k].stuck()
     }
 }
 
@@ -642,7 +635,7 @@ fn plan_with(
     let samples = Samples::shared(settings.seed, settings.samples);
     let n = samples.len();
     let m = n.min((n / 20).max(1000));
-    let screen = &samples.draws()[..m];
+    let screen = 0..m;
 
     // 1. The grid of (s, H), and its candidates.
     let s_range = f.s_range();
@@ -690,7 +683,7 @@ fn plan_with(
                     h: p.h,
                     open: 0.5 * (iv.lo + iv.hi),
                 };
-                (j, model.count(c, screen))
+                (j, model.count(c, &samples, screen.clone()))
             })
             .fold(None, |best: Option<(usize, u64)>, (j, k)| match best {
                 Some((_, b)) if b >= k => best,
@@ -762,7 +755,10 @@ fn plan_with(
             continue;
         }
         let xs: Vec<f64> = (0..=10).map(|q| iv.lo + width * q as f64 / 10.0).collect();
-        let ks: Vec<u64> = xs.iter().map(|&o| model.count(at(o), screen)).collect();
+        let ks: Vec<u64> = xs
+            .iter()
+            .map(|&o| model.count(at(o), &samples, screen.clone()))
+            .collect();
         let best = (0..xs.len()).fold(0, |b, q| if ks[q] > ks[b] { q } else { b });
         proposals.push((at(xs[best]), iv));
         if let Some(v) = parabola_vertex(&xs, &ks) {
@@ -775,7 +771,7 @@ fn plan_with(
     //    1/80 of its interval (at most 2 evaluations).
     let mut eval = Evaluated {
         choices: Vec::new(),
-        classes: Vec::new(),
+        tallies: Vec::new(),
         in_window: Vec::new(),
     };
     let evaluate = |eval: &mut Evaluated, c: Choice, iv: Option<Clipped>| -> usize {
@@ -891,7 +887,7 @@ fn plan_with(
         .iter()
         .map(|&(o, k)| FlightTarget {
             optimises: Some(o),
-            ..model.target(eval.choices[k], &eval.classes[k])
+            ..model.target(eval.choices[k], &eval.tallies[k])
         })
         .collect();
     let objective = settings.objective;
@@ -903,7 +899,7 @@ fn plan_with(
     for (k, t) in targets.iter_mut().enumerate() {
         t.rank = k + 1;
     }
-    let baseline = model.target(eval.choices[kb], &eval.classes[kb]);
+    let baseline = model.target(eval.choices[kb], &eval.tallies[kb]);
     let h_sign = model.mirror;
     Ok(FlightPlan {
         problem: problem.name.clone(),

@@ -61,7 +61,7 @@ use crate::window::{self, widest_uncut, WindowSettings};
 pub use failure::FailureSplit;
 use failure::Tally;
 use sampling::Perturbed;
-pub use sampling::{significantly_better, Samples};
+pub use sampling::{draws_read, significantly_better, Samples, STORED_DRAWS};
 
 /// What the planner maximises.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -406,7 +406,7 @@ impl Candidates {
             todo.retain(|k| !same.contains(k));
             let leans: Vec<f64> = same.iter().map(|&k| self.choices[k].theta0).collect();
             let (icm, h) = body(k0);
-            let outs = model.outcomes_leans(icm, h, &leans, &samples.u);
+            let outs = model.outcomes_leans_in(icm, h, &leans, samples, 0..samples.len());
             for (k, out) in same.into_iter().zip(outs) {
                 self.outcomes[k] = Some(out);
             }
@@ -713,13 +713,16 @@ pub fn failure_split_at(
         icm: icm_kg_m2,
         h: angular_momentum_kg_m2_s,
     };
-    samples
-        .u
-        .par_iter()
-        .with_min_len(2048)
-        .fold(Tally::default, |t, u| t.add(model.classify(c, u)))
-        .reduce(Tally::default, Tally::merge)
-        .split(c.h)
+    let mut tally = Tally::default();
+    samples.for_each_run(0..samples.len(), |_, run| {
+        let part = run
+            .par_iter()
+            .with_min_len(2048)
+            .fold(Tally::default, |t, u| t.add(model.classify(c, u)))
+            .reduce(Tally::default, Tally::merge);
+        tally = tally.merge(part);
+    });
+    tally.split(c.h)
 }
 
 /// [`outcomes_at`] for several leans at one body
@@ -738,7 +741,13 @@ pub fn outcomes_at_leans(
     theta0_rad
         .chunks(64)
         .flat_map(|leans| {
-            model.outcomes_leans(icm_kg_m2, angular_momentum_kg_m2_s, leans, &samples.u)
+            model.outcomes_leans_in(
+                icm_kg_m2,
+                angular_momentum_kg_m2_s,
+                leans,
+                samples,
+                0..samples.len(),
+            )
         })
         .map(|out| out.iter().map(|o| o.sticks()).collect())
         .collect()

@@ -64,11 +64,35 @@ use crate::stats::Rng;
 use crate::window::WindowSettings;
 
 /// Standard normal perturbations shared by every candidate (common random
-/// numbers), drawn once from the seed.
+/// numbers), drawn from the seed: held whole up to [`STORED_DRAWS`] draws,
+/// beyond that regenerated a block at a time from the generator's state at
+/// the block's start (the same numbers, bit for bit), so that a plan's
+/// memory does not grow with its sample count (40 bytes a draw: 400 MB at
+/// 10⁷). Read them with [`Samples::for_each_run`].
 pub struct Samples {
     seed: u64,
-    pub(super) u: Vec<[f64; 5]>,
+    n: usize,
+    /// Every draw, in order, when `n ≤ STORED_DRAWS`; else empty.
+    stored: Vec<[f64; 5]>,
+    /// The generator at the start of each block of [`DRAW_BLOCK`] draws
+    /// (when the draws are not stored).
+    starts: Vec<Rng>,
 }
+
+/// Draws read by every plan of this process so far ([`draws_read`]).
+static DRAWS_READ: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+/// How many draws the plans of this process have read so far: each
+/// evaluation of a candidate on `k` samples (a landing, or a flight and its
+/// landing) reads `k`. A front end polls it to show a long plan's progress;
+/// it only grows.
+pub fn draws_read() -> u64 {
+    DRAWS_READ.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// The most draws [`Samples`] holds whole (40 MB); a larger set is
+/// regenerated block by block whenever it is read.
+pub const STORED_DRAWS: usize = 1 << 20;
 
 impl Samples {
     /// `n` draws of `u ~ N(0, I₅)` from `seed` (Box–Muller on xoshiro256**):
@@ -79,28 +103,37 @@ impl Samples {
     /// (tested).
     pub fn new(seed: u64, n: usize) -> Self {
         let mut rng = Rng::new(seed);
+        if n > STORED_DRAWS {
+            // Only the generator's state at each block's start is kept.
+            let mut starts = Vec::with_capacity(n.div_ceil(DRAW_BLOCK));
+            let mut left = n;
+            while left > 0 {
+                starts.push(rng.clone());
+                let len = left.min(DRAW_BLOCK);
+                for _ in 0..6 * len {
+                    rng.next_u64();
+                }
+                left -= len;
+            }
+            return Samples {
+                seed,
+                n,
+                stored: Vec::new(),
+                starts,
+            };
+        }
         let mut u: Vec<[f64; 5]> = Vec::with_capacity(n);
         // A block of bits at a time, so that the bits (48 bytes a draw) are
-        // never all held beside the draws (40 bytes): at 10⁷ samples both
-        // together were 0.9 GB.
-        let mut bits: Vec<[u64; 6]> = Vec::with_capacity(n.min(DRAW_BLOCK));
+        // never all held beside the draws (40 bytes).
         while u.len() < n {
-            bits.clear();
-            for _ in 0..(n - u.len()).min(DRAW_BLOCK) {
-                let mut b = [0u64; 6];
-                for x in &mut b {
-                    *x = rng.next_u64();
-                }
-                bits.push(b);
-            }
-            u.par_extend(bits.par_iter().with_min_len(CHUNK).map(|b| {
-                let (a, b0) = normal_pair(b[0], b[1]);
-                let (c, d) = normal_pair(b[2], b[3]);
-                let (e, _) = normal_pair(b[4], b[5]);
-                [a, b0, c, d, e]
-            }));
+            draw_block(&mut rng, (n - u.len()).min(DRAW_BLOCK), &mut u);
         }
-        Samples { seed, u }
+        Samples {
+            seed,
+            n,
+            stored: u,
+            starts: Vec::new(),
+        }
     }
 
     /// The draws of `(seed, n)`, shared: the last set drawn is kept, so the
@@ -120,18 +153,69 @@ impl Samples {
 
     /// Number of draws.
     pub fn len(&self) -> usize {
-        self.u.len()
+        self.n
     }
 
     /// No draws at all.
     pub fn is_empty(&self) -> bool {
-        self.u.is_empty()
+        self.n == 0
     }
 
-    /// The draws `u`, in order.
-    pub fn draws(&self) -> &[[f64; 5]] {
-        &self.u
+    /// The draws of `range` (clipped to the draws), in order, as runs of
+    /// consecutive draws: `f(first, run)` with `run` the draws `first..`.
+    /// Held draws come as one run; regenerated ones a block (65 536 draws,
+    /// 2.6 MB) at a time.
+    pub fn for_each_run(
+        &self,
+        range: std::ops::Range<usize>,
+        mut f: impl FnMut(usize, &[[f64; 5]]),
+    ) {
+        let (lo, hi) = (range.start, range.end.min(self.n));
+        if lo >= hi {
+            return;
+        }
+        DRAWS_READ.fetch_add((hi - lo) as u64, std::sync::atomic::Ordering::Relaxed);
+        if self.starts.is_empty() {
+            f(lo, &self.stored[lo..hi]);
+            return;
+        }
+        let mut block = Vec::with_capacity(DRAW_BLOCK);
+        for k in lo / DRAW_BLOCK..hi.div_ceil(DRAW_BLOCK) {
+            let first = k * DRAW_BLOCK;
+            block.clear();
+            let mut rng = self.starts[k].clone();
+            draw_block(&mut rng, (self.n - first).min(DRAW_BLOCK), &mut block);
+            let (a, b) = (lo.max(first) - first, hi.min(first + block.len()) - first);
+            f(first + a, &block[a..b]);
+        }
     }
+
+    /// The draws of `range`, collected (tests and small ranges: a whole
+    /// large set collected is the memory [`Samples`] avoids holding).
+    pub fn draws(&self, range: std::ops::Range<usize>) -> Vec<[f64; 5]> {
+        let mut out = Vec::with_capacity(range.len().min(self.n));
+        self.for_each_run(range, |_, run| out.extend_from_slice(run));
+        out
+    }
+}
+
+/// Append `len` draws from `rng` to `u` (module docs of [`Samples::new`]):
+/// the bits in order, the transforms in parallel.
+fn draw_block(rng: &mut Rng, len: usize, u: &mut Vec<[f64; 5]>) {
+    let mut bits: Vec<[u64; 6]> = Vec::with_capacity(len);
+    for _ in 0..len {
+        let mut b = [0u64; 6];
+        for x in &mut b {
+            *x = rng.next_u64();
+        }
+        bits.push(b);
+    }
+    u.par_extend(bits.par_iter().with_min_len(CHUNK).map(|b| {
+        let (a, b0) = normal_pair(b[0], b[1]);
+        let (c, d) = normal_pair(b[2], b[3]);
+        let (e, _) = normal_pair(b[4], b[5]);
+        [a, b0, c, d, e]
+    }));
 }
 
 /// [`Rng::uniform`] of a generator output: 53 random bits, never 0.
@@ -292,12 +376,39 @@ impl<'p> Perturbed<'p> {
     /// Outcome of every sample, each evaluated from scratch (the reference
     /// the cached paths are tested against).
     pub(super) fn outcomes(&self, c: Choice, samples: &Samples) -> Vec<bool> {
-        samples
-            .u
-            .par_iter()
-            .with_min_len(CHUNK)
-            .map(|u| self.sticks(c, u))
-            .collect()
+        let mut out = Vec::with_capacity(samples.len());
+        samples.for_each_run(0..samples.len(), |_, run| {
+            out.par_extend(
+                run.par_iter()
+                    .with_min_len(CHUNK)
+                    .map(|u| self.sticks(c, u)),
+            );
+        });
+        out
+    }
+
+    /// [`Perturbed::outcomes_leans`] on the draws `range` of `samples`, run
+    /// by run ([`Samples::for_each_run`]): the same outcomes, sample for
+    /// sample.
+    pub(super) fn outcomes_leans_in(
+        &self,
+        icm: f64,
+        h: f64,
+        leans: &[f64],
+        samples: &Samples,
+        range: std::ops::Range<usize>,
+    ) -> Vec<Vec<Outcome>> {
+        let mut outs: Vec<Vec<Outcome>> = vec![Vec::new(); leans.len()];
+        samples.for_each_run(range, |_, run| {
+            for (o, part) in outs.iter_mut().zip(self.outcomes_leans(icm, h, leans, run)) {
+                if o.is_empty() {
+                    *o = part;
+                } else {
+                    o.extend(part);
+                }
+            }
+        });
+        outs
     }
 
     /// Outcomes at several leans of one body configuration `(icm, h)` on
@@ -375,12 +486,14 @@ impl<'p> Perturbed<'p> {
         let from = cfg.per_sample.len();
         let n = n.min(samples.len());
         if n > from {
-            let more: Vec<Shifted> = samples.u[from..n]
-                .par_iter()
-                .with_min_len(chunk_for(n - from))
-                .map(|u| self.configure(icm, h, u))
-                .collect();
-            cfg.per_sample.extend(more);
+            let chunk = chunk_for(n - from);
+            samples.for_each_run(from..n, |_, run| {
+                cfg.per_sample.par_extend(
+                    run.par_iter()
+                        .with_min_len(chunk)
+                        .map(|u| self.configure(icm, h, u)),
+                );
+            });
         }
     }
 

@@ -66,11 +66,17 @@ impl CostFunction for BoxedCost<'_, '_> {
 const LEVELS: usize = 4;
 
 /// The samples whose perturbed bodies the polish keeps at its current
-/// configuration, for the θ0 trials there: the first tenth (rounded up).
+/// configuration, for the θ0 trials there: the first tenth (rounded up),
+/// at most [`MAX_CACHED`].
 /// Beyond them a trial's bodies are computed on the fly.
 pub(super) fn cached_len(n: usize) -> usize {
-    n.div_ceil(10)
+    n.div_ceil(10).min(MAX_CACHED)
 }
+
+/// The most samples whose bodies the polish keeps (about 28 MB of
+/// touchdowns): past 1.3 million samples the first tenth would grow with
+/// the sample count (220 MB at 10⁷). The outcomes do not depend on it.
+const MAX_CACHED: usize = 1 << 17;
 
 /// Where a polish trial's stages end, of `n` samples: the first 1/40,
 /// 1/10 and 4/10 (rounded up), then all `n`; increasing, the last `n`.
@@ -328,7 +334,7 @@ impl Perturbed<'_> {
                     out.extend(self.verdicts(c.theta0, &cfg.per_sample()[from..end]));
                 }
                 _ => out.extend(
-                    self.outcomes_leans(c.icm, c.h, &[c.theta0], &samples.u[from..end])
+                    self.outcomes_leans_in(c.icm, c.h, &[c.theta0], samples, from..end)
                         .pop()
                         .unwrap_or_default(),
                 ),
@@ -426,7 +432,13 @@ mod tests {
         };
         let samples = Samples::new(1, 20_000);
         let start_out = model
-            .outcomes_leans(start.icm, start.h, &[start.theta0], &samples.u)
+            .outcomes_leans_in(
+                start.icm,
+                start.h,
+                &[start.theta0],
+                &samples,
+                0..samples.len(),
+            )
             .pop()
             .expect("one lean");
         let (best, best_out) = model.polish(start, start_out.clone(), &samples);

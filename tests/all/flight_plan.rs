@@ -141,7 +141,7 @@ fn stick_probability_equals_an_independent_recount() {
     let samples = Samples::new(3, n);
     let mut stuck = 0u64;
     let (mut fwd, mut bwd, mut none) = (0u64, 0u64, 0u64);
-    for u in samples.draws() {
+    for u in samples.draws(0..n) {
         let d = base.angular_momentum_kg_m2_s.signum();
         let to = Takeoff {
             vx_m_s: base.vx_m_s + d * (sig[0] * u[0]),

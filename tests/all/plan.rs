@@ -217,9 +217,14 @@ fn no_balanceable_landing_gives_no_target() {
 /// stick probability would move. And `Samples::shared` hands out the same
 /// draws as `Samples::new`, for another seed or size too. 150 000 draws
 /// span three of `Samples::new`'s blocks of 65 536 (the last one partial).
+/// Past `STORED_DRAWS` the draws are not held but regenerated a block at a
+/// time from the generator's state at the block's start: 1 048 576 + 70 000
+/// draws (18 blocks, the last partial) read back whole, and in ranges that
+/// start and end inside blocks, are the same bits.
 #[test]
 fn samples_are_the_sequential_normal_pairs() {
-    for (seed, n) in [(1u64, 5_000usize), (7, 3), (2, 150_000)] {
+    let big = landing::plan::STORED_DRAWS + 70_000;
+    for (seed, n) in [(1u64, 5_000usize), (7, 3), (2, 150_000), (3, big)] {
         let mut rng = landing::stats::Rng::new(seed);
         let expected: Vec<[f64; 5]> = (0..n)
             .map(|_| {
@@ -231,8 +236,21 @@ fn samples_are_the_sequential_normal_pairs() {
             .collect();
         let bits =
             |v: &[[f64; 5]]| -> Vec<u64> { v.iter().flatten().map(|x| x.to_bits()).collect() };
-        assert_eq!(bits(Samples::new(seed, n).draws()), bits(&expected));
-        assert_eq!(bits(Samples::shared(seed, n).draws()), bits(&expected));
+        let samples = Samples::new(seed, n);
+        assert_eq!(samples.len(), n);
+        assert_eq!(bits(&samples.draws(0..n)), bits(&expected));
+        assert_eq!(bits(&Samples::shared(seed, n).draws(0..n)), bits(&expected));
+        for (a, b) in [(0, 1), (65_535, 65_537), (n / 3, n / 3 + 200_001), (n.saturating_sub(7), n)] {
+            let (a, b) = (a.min(n), b.min(n));
+            assert_eq!(bits(&samples.draws(a..b)), bits(&expected[a..b]), "{a}..{b}");
+        }
+        // Runs come in order and cover the range exactly.
+        let mut next = 1;
+        samples.for_each_run(1..n, |first, run| {
+            assert_eq!(first, next);
+            next += run.len();
+        });
+        assert_eq!(next, n.max(1));
     }
 }
 
@@ -366,4 +384,36 @@ fn plan_csv_rows_are_the_json_targets() {
         let theta: f64 = r[col("theta0_rad")].parse().expect("number");
         assert_eq!(theta, t["theta0_rad"].as_f64().expect("θ0"));
     }
+}
+
+/// A plan that runs longer than the progress delay shows its progress on
+/// standard error ("plan [1/2] NAME: X million samples evaluated, T s"),
+/// one line per plan and 5 s when standard error is not a terminal; the
+/// delay (2 s by default) is set to 0 here through
+/// `LANDING_PROGRESS_DELAY_S`. A plan shorter than the default delay
+/// writes nothing there. Standard output is the plan either way.
+#[test]
+fn a_long_plan_shows_its_progress_on_standard_error() {
+    let run = |delay: Option<&str>| {
+        let mut cmd = crate::common::landing();
+        cmd.args(["plan", "paper-single", "paper-double", "--samples", "2000"]);
+        match delay {
+            Some(d) => cmd.env("LANDING_PROGRESS_DELAY_S", d),
+            None => cmd.env_remove("LANDING_PROGRESS_DELAY_S"),
+        };
+        let out = cmd.output().expect("runs");
+        assert!(out.status.success());
+        (
+            String::from_utf8(out.stdout).expect("UTF-8"),
+            String::from_utf8(out.stderr).expect("UTF-8"),
+        )
+    };
+    let (shown_out, shown) = run(Some("0"));
+    for k in ["plan [1/2] paper-single: ", "plan [2/2] paper-double: "] {
+        let line = shown.lines().find(|l| l.starts_with(k)).unwrap_or_else(|| panic!("{shown}"));
+        assert!(line.contains(" million samples evaluated, "), "{line}");
+    }
+    let (quiet_out, quiet) = run(None);
+    assert_eq!(quiet, "", "a short plan is quiet");
+    assert_eq!(shown_out, quiet_out);
 }
