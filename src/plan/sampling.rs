@@ -47,7 +47,10 @@
 //! `Perturbed::sticks`, so the outcomes are bit for bit those of
 //! evaluating every sample from scratch (tested against brute force, the
 //! public `outcomes_at`). The draws themselves are drawn once per seed and
-//! size and shared ([`Samples::shared`]).
+//! size and shared ([`Samples::shared`]); past [`STORED_DRAWS`] they are
+//! not held but regenerated a block at a time whenever read
+//! ([`Samples::for_each_run`]), so that a plan's memory does not grow with
+//! its sample count.
 
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
