@@ -279,17 +279,32 @@ fn report_bad_usage_exits_2() {
         .code(2);
 }
 
-fn chromium() -> PathBuf {
-    for c in ["/usr/bin/chromium", "/usr/bin/chromium-browser"] {
-        if Path::new(c).exists() {
-            return PathBuf::from(c);
+/// What to install when the Chromium test cannot run (Debian's packages,
+/// as .ci/run installs them; the font is for the text the test looks for).
+const INSTALL_CHROMIUM: &str = "apt-get install chromium fonts-dejavu-core (.ci/run installs both)";
+
+/// Chromium's executable: `chromium` or `chromium-browser` on `PATH` (or in
+/// /usr/bin), else why not, with what to install. An `Err`, not a panic:
+/// the test fails with that one message, no backtrace.
+fn chromium() -> Result<PathBuf, String> {
+    let path = std::env::var_os("PATH").unwrap_or_default();
+    let dirs = std::env::split_paths(&path).chain([PathBuf::from("/usr/bin")]);
+    for dir in dirs {
+        for name in ["chromium", "chromium-browser"] {
+            let c = dir.join(name);
+            if c.is_file() {
+                return Ok(c);
+            }
         }
     }
-    panic!("Chromium is needed for this test: apt-get install chromium (.ci/run installs it)");
+    Err(format!(
+        "Chromium is needed for this test and was not found (chromium or chromium-browser on \
+         PATH): {INSTALL_CHROMIUM}"
+    ))
 }
 
-fn headless(profile: &Path) -> Process {
-    let mut c = Process::new(chromium());
+fn headless(profile: &Path) -> Result<Process, String> {
+    let mut c = Process::new(chromium()?);
     c.args([
         "--headless",
         "--no-sandbox",
@@ -302,25 +317,36 @@ fn headless(profile: &Path) -> Process {
         "--window-size=1280,900",
     ])
     .arg(format!("--user-data-dir={}", profile.display()));
-    c
+    Ok(c)
+}
+
+/// Run a Chromium command line; a Chromium that cannot be started fails
+/// the test with the reason and what to install.
+fn run_chromium(c: &mut Process) -> Result<std::process::Output, String> {
+    c.output().map_err(|e| {
+        format!(
+            "cannot run {}: {e}: {INSTALL_CHROMIUM}",
+            c.get_program().to_string_lossy()
+        )
+    })
 }
 
 /// index.html opens from disk in headless Chromium: the screenshot is not
 /// blank, and the rendered page holds the summary table with a row per
 /// problem.
 #[test]
-fn index_renders_in_headless_chromium() {
+fn index_renders_in_headless_chromium() -> Result<(), String> {
     let dir = tempfile::tempdir().expect("tempdir");
     let inputs = report_inputs(dir.path());
     let out = dir.path().join("report");
     run_report(&inputs, &out).code(1);
     let url = format!("file://{}", out.join("index.html").display());
     let shot = dir.path().join("index.png");
-    let status = headless(&dir.path().join("p1"))
-        .arg(format!("--screenshot={}", shot.display()))
-        .arg(&url)
-        .output()
-        .expect("chromium runs");
+    let status = run_chromium(
+        headless(&dir.path().join("p1"))?
+            .arg(format!("--screenshot={}", shot.display()))
+            .arg(&url),
+    )?;
     assert!(
         shot.exists(),
         "no screenshot: {}",
@@ -351,11 +377,11 @@ fn index_renders_in_headless_chromium() {
         "no table shading in the screenshot: {tinted} tinted pixels"
     );
 
-    let dom = headless(&dir.path().join("p2"))
-        .arg("--dump-dom")
-        .arg(&url)
-        .output()
-        .expect("chromium runs");
+    let dom = run_chromium(
+        headless(&dir.path().join("p2"))?
+            .arg("--dump-dom")
+            .arg(&url),
+    )?;
     let dom = String::from_utf8_lossy(&dom.stdout);
     assert!(dom.contains("<table id=\"summary\">"), "{dom}");
     assert_eq!(
@@ -363,6 +389,7 @@ fn index_renders_in_headless_chromium() {
         5,
         "header and four problem rows: {dom}"
     );
+    Ok(())
 }
 
 /// A report over 200 generated problems finishes with a row for each.
