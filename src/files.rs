@@ -12,7 +12,10 @@
 //! - [`read_regular`] reads a problem file only if it is a regular file
 //!   (checked before opening, so a FIFO never blocks).
 //! - [`same_file`] tells whether two names are one existing file, for the
-//!   checks that no output replaces an input.
+//!   checks that no output replaces an input; [`unwritable`] what would
+//!   make writing a file fail that can be seen before any work.
+//! - Several files are written all or none ([`write_all_atomic`]): every
+//!   temporary file first, then the renames.
 //!
 //! Standard library only; errors are [`std::io::Error`] or, for
 //! [`read_regular`], the message the command line prints.
@@ -109,23 +112,75 @@ pub fn sweep_for(path: &Path) {
 /// written through), then renamed over `path`. On failure the temporary
 /// file is removed and `path` is left as it was.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> io::Result<()> {
-    let tmp = temp_path(path)
-        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "not a file name"))?;
-    match fs::remove_file(&tmp) {
-        Ok(()) => {}
-        Err(e) if e.kind() == io::ErrorKind::NotFound => {}
-        Err(e) => return Err(e),
+    write_all_atomic(&[(path, contents)]).map_err(|(_, e)| e)
+}
+
+/// Write several files all or none, as far as the file system allows:
+/// every file's `.NAME.landing-tmp` is written first (as [`write_atomic`]
+/// does), and only when all are written are they renamed over their
+/// names. A failure while writing removes the temporary files and leaves
+/// every `path` as it was; the error carries the index of the file that
+/// failed. (A rename that fails after others succeeded, which needs the
+/// folder to change under the run, leaves the earlier files written.)
+pub fn write_all_atomic(files: &[(&Path, &[u8])]) -> Result<(), (usize, io::Error)> {
+    let mut temps = Vec::with_capacity(files.len());
+    let remove_all = |temps: &[std::path::PathBuf]| {
+        for t in temps {
+            let _ = fs::remove_file(t);
+        }
+    };
+    for (k, (path, contents)) in files.iter().enumerate() {
+        let written = temp_path(path)
+            .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "not a file name"))
+            .and_then(|tmp| {
+                match fs::remove_file(&tmp) {
+                    Ok(()) => {}
+                    Err(e) if e.kind() == io::ErrorKind::NotFound => {}
+                    Err(e) => return Err(e),
+                }
+                let created = fs::OpenOptions::new()
+                    .write(true)
+                    .create_new(true)
+                    .open(&tmp);
+                // Created (even if the write then fails): removed on failure.
+                let result = created.and_then(|mut f| {
+                    temps.push(tmp.clone());
+                    f.write_all(contents)
+                });
+                result.map(|()| tmp)
+            });
+        if let Err(e) = written {
+            remove_all(&temps);
+            return Err((k, e));
+        }
     }
-    let result = fs::OpenOptions::new()
-        .write(true)
-        .create_new(true)
-        .open(&tmp)
-        .and_then(|mut f| f.write_all(contents))
-        .and_then(|()| fs::rename(&tmp, path));
-    if result.is_err() {
-        let _ = fs::remove_file(&tmp);
+    for (k, ((path, _), tmp)) in files.iter().zip(&temps).enumerate() {
+        if let Err(e) = fs::rename(tmp, path) {
+            remove_all(&temps[k..]);
+            return Err((k, e));
+        }
     }
-    result
+    Ok(())
+}
+
+/// Why [`write_atomic`] could not write `path`, as far as can be told
+/// before any work, or `None`: a name ending in `/` (or `/.`) names a
+/// folder, and a `.NAME.landing-tmp` that is a folder cannot be replaced
+/// by the temporary file. (What `path` itself is, and whether its folder
+/// exists, the callers check with their own messages.)
+pub fn unwritable(path: &Path) -> Option<String> {
+    let text = path.as_os_str().as_encoded_bytes();
+    if text.ends_with(b"/") || text.ends_with(b"/.") {
+        return Some("ends in / and so names a folder".to_string());
+    }
+    let twin = temp_path(path)?;
+    match fs::symlink_metadata(&twin) {
+        Ok(m) if m.is_dir() => Some(format!(
+            "its temporary file {} is a folder, which writing cannot replace (remove it)",
+            twin.display()
+        )),
+        _ => None,
+    }
 }
 
 /// The text of a problem file, only if it is a regular file (checked before
@@ -226,4 +281,26 @@ mod tests {
         assert_eq!(fs::read_to_string(&out).expect("read"), "two");
         assert!(!temp_path(&out).expect("name").exists());
     }
+
+    /// Issue 23, item 2: two files are written both or neither. The second
+    /// one's folder is gone (what no check before the work can see if it
+    /// goes during the work): the first file is not written either, and no
+    /// temporary file is left.
+    #[test]
+    fn several_files_are_written_all_or_none() {
+        let dir = tempfile::tempdir().expect("tempdir");
+        let d = dir.path();
+        let first = d.join("t.csv");
+        let second = d.join("gone/s.svg");
+        let err = write_all_atomic(&[(&first, b"csv"), (&second, b"svg")]).expect_err("fails");
+        assert_eq!(err.0, 1);
+        assert!(fs::read_dir(d).expect("list").next().is_none());
+        // With both folders there, both are written.
+        fs::create_dir(d.join("gone")).expect("mkdir");
+        write_all_atomic(&[(&first, b"csv"), (&second, b"svg")]).expect("writes");
+        assert_eq!(fs::read_to_string(&first).expect("read"), "csv");
+        assert_eq!(fs::read_to_string(&second).expect("read"), "svg");
+        assert!(!temp_path(&first).expect("name").exists());
+    }
+
 }

@@ -181,6 +181,10 @@ pub fn check_out_names(dir: &Path, names: &[String], inputs: &[PathBuf]) -> Resu
         if std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_dir()) {
             return Err(refuse("is a folder".to_string()));
         }
+        // Its temporary twin a folder would stop the write midway.
+        if let Some(why) = files::unwritable(&path) {
+            return Err(refuse(format!("cannot be written: {why}")));
+        }
         if let Some(input) = inputs.iter().find(|i| files::same_file(&path, i)) {
             return Err(refuse(format!(
                 "is the input file {} (writing the output would destroy it)",

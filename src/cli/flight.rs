@@ -15,7 +15,7 @@ use landing::output;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format};
-use super::io::{file_flag, input_files, same_target, to_stdout, write_file_named};
+use super::io::{file_flag, input_files, same_target, to_stdout, write_files};
 
 /// `landing flight` flags.
 #[derive(Debug, clap::Args)]
@@ -77,12 +77,17 @@ pub fn run(a: Args) -> Result<(), Failure> {
         Format::Json => output::json(&summary),
         _ => table(&summary),
     };
-    if let Some(path) = &csv {
-        write_file_named("--csv", path, &run.trajectory_csv())?;
-    }
-    if let Some(path) = &svg {
-        write_file_named("--svg", path, &run.svg())?;
-    }
+    // Both files or neither: a failure writes no file.
+    let csv_text = csv.as_ref().map(|_| run.trajectory_csv());
+    let svg_text = svg.as_ref().map(|_| run.svg());
+    let files: Vec<(&str, &std::path::Path, &str)> = [
+        ("--csv", csv.as_deref(), csv_text.as_deref()),
+        ("--svg", svg.as_deref(), svg_text.as_deref()),
+    ]
+    .into_iter()
+    .filter_map(|(flag, path, text)| Some((flag, path?, text?)))
+    .collect();
+    write_files(&files)?;
     to_stdout(&text)
 }
 

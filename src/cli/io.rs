@@ -176,6 +176,9 @@ fn checked_file(
             landing::files::TMP_SUFFIX
         )));
     }
+    if let Some(why) = landing::files::unwritable(path) {
+        return Err(refuse(&why));
+    }
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         if !dir.is_dir() {
             return Err(usage(anyhow!(
@@ -235,6 +238,30 @@ pub fn write_file_named(flag: &str, path: &Path, text: &str) -> Result<(), Failu
     write_atomic(path, text.as_bytes())
         .with_context(|| format!("flag {flag} = {}: cannot write the file", path.display()))
         .map_err(usage)
+}
+
+/// Write every `(flag, path, text)` whole, all or none
+/// ([`landing::files::write_all_atomic`]: all temporary files first, then
+/// the renames), after removing what earlier versions left beside each
+/// ([`sweep_for`]). A failure names the file's flag and says that no file
+/// was written.
+pub fn write_files(files: &[(&str, &Path, &str)]) -> Result<(), Failure> {
+    for (_, path, _) in files {
+        sweep_for(path);
+    }
+    let contents: Vec<(&Path, &[u8])> = files.iter().map(|(_, p, t)| (*p, t.as_bytes())).collect();
+    landing::files::write_all_atomic(&contents).map_err(|(k, e)| {
+        let (flag, path, _) = files[k];
+        let none = if files.len() > 1 {
+            " (no output file written)"
+        } else {
+            ""
+        };
+        usage(anyhow!(
+            "flag {flag} = {}: cannot write the file: {e}{none}",
+            path.display()
+        ))
+    })
 }
 
 /// A file flag checked as `--out` is ([`out_file_named`]): missing or a regular

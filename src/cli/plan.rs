@@ -14,7 +14,7 @@ use landing::plan::Plan;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format, PlannerFlags};
-use super::io::{input_files, out_file, out_file_named, same_target, Sink};
+use super::io::{input_files, out_file, out_file_named, same_target, write_files, Sink};
 
 /// `landing plan` flags.
 #[derive(Debug, clap::Args)]
@@ -183,7 +183,16 @@ pub fn run(a: Args) -> Result<(), Failure> {
             };
             output::no_posture_svg(name, why)
         });
-        svg_sink.emit_named("--svg", &svg)?;
+        // With both files: both or neither (a failure writes no file).
+        return match (&sink, &svg_sink) {
+            (Sink::File(out), Sink::File(svg_path)) => {
+                write_files(&[("--out", out, &text), ("--svg", svg_path, &svg)])
+            }
+            _ => {
+                svg_sink.emit_named("--svg", &svg)?;
+                sink.emit(&text)
+            }
+        };
     }
     sink.emit(&text)
 }
