@@ -302,5 +302,4 @@ mod tests {
         assert_eq!(fs::read_to_string(&second).expect("read"), "svg");
         assert!(!temp_path(&first).expect("name").exists());
     }
-
 }

@@ -35,9 +35,51 @@ pub fn count(n: usize, singular: &str, plural: &str) -> String {
     format!("{n} {}", if n == 1 { singular } else { plural })
 }
 
+/// Longest echo of a user's text in a message (characters): a TOML value
+/// or key, a line of a measurement file, a file name, a flag's value. The
+/// longest messages stay readable; the rest is cut with "…".
+pub const ECHO_MAX_CHARS: usize = 80;
+
+/// `s` as a message shows text the user gave: every control character
+/// escaped (`\u{0}`), cut to [`ECHO_MAX_CHARS`] characters with "…". The
+/// one cap every message uses.
+pub fn echo(s: &str) -> String {
+    cut(s, ECHO_MAX_CHARS)
+}
+
+/// `s` with every control character escaped, cut to `max` characters
+/// with "…" ([`echo`] at [`ECHO_MAX_CHARS`]).
+pub fn cut(s: &str, max: usize) -> String {
+    let mut out = String::new();
+    for (k, c) in s.chars().enumerate() {
+        if k == max {
+            out.push('…');
+            break;
+        }
+        if c.is_control() {
+            out.push_str(&format!("\\u{{{:x}}}", c as u32));
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
-    use super::{count, num, signed};
+    use super::{count, echo, num, signed, ECHO_MAX_CHARS};
+
+    /// Issue 23, item 7: an echo is at most 80 characters and "…", control
+    /// characters escaped; a short text is kept whole.
+    #[test]
+    fn echo_is_capped() {
+        let long = "1".repeat(400);
+        let shown = echo(&long);
+        assert_eq!(shown.chars().count(), ECHO_MAX_CHARS + 1);
+        assert!(shown.ends_with('…'));
+        assert_eq!(echo("a\nb"), "a\\u{a}b");
+        assert_eq!(echo("tuck"), "tuck");
+    }
 
     #[test]
     fn a_difference_that_rounds_to_zero_has_no_sign() {

@@ -4,7 +4,7 @@
 
 use thiserror::Error;
 
-use crate::fmt::num;
+use crate::fmt::{echo, num};
 
 /// Why a body or a shape could not be built.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -37,7 +37,7 @@ pub enum BodyError {
         max: f64,
     },
     /// The measurement file could not be read.
-    #[error("{file}: cannot read the measurement file: {reason}")]
+    #[error("{}: cannot read the measurement file: {reason}", echo(file))]
     Read {
         /// The file as the caller named it.
         file: String,
@@ -45,7 +45,11 @@ pub enum BodyError {
         reason: String,
     },
     /// A line that is neither a comment nor `key: value`.
-    #[error("{file}: line {line}: expected `key: value`, found `{text}`")]
+    #[error(
+        "{}: line {line}: expected `key: value`, found `{}`",
+        echo(file),
+        echo(text)
+    )]
     Syntax {
         /// The file label.
         file: String,
@@ -56,7 +60,7 @@ pub enum BodyError {
     },
     /// A key that is not one of Yeadon's 95 measurements,
     /// `measurementconversionfactor` or `totalmass`.
-    #[error("{file}: line {line}: unknown key `{key}`: allowed are measurementconversionfactor, totalmass and Yeadon's 95 measurement names (Ls1L … Lk6d)")]
+    #[error("{}: line {line}: unknown key `{}`: allowed are measurementconversionfactor, totalmass and Yeadon's 95 measurement names (Ls1L … Lk6d)", echo(file), echo(key))]
     UnknownKey {
         /// The file label.
         file: String,
@@ -66,7 +70,7 @@ pub enum BodyError {
         key: String,
     },
     /// A key given twice.
-    #[error("{file}: line {line}: key `{key}` given a second time")]
+    #[error("{}: line {line}: key `{}` given a second time", echo(file), echo(key))]
     DuplicateKey {
         /// The file label.
         file: String,
@@ -76,7 +80,7 @@ pub enum BodyError {
         key: String,
     },
     /// A required key is absent.
-    #[error("{file}: missing key `{key}`: {allowed}")]
+    #[error("{}: missing key `{key}`: {allowed}", echo(file))]
     MissingKey {
         /// The file label.
         file: String,
@@ -86,7 +90,12 @@ pub enum BodyError {
         allowed: &'static str,
     },
     /// A value that is not a number.
-    #[error("{file}: line {line}: `{key}` = `{value}` is not a number")]
+    #[error(
+        "{}: line {line}: `{}` = `{}` is not a number",
+        echo(file),
+        echo(key),
+        echo(value)
+    )]
     NotANumber {
         /// The file label.
         file: String,
@@ -99,7 +108,7 @@ pub enum BodyError {
     },
     /// A number outside what the key allows (a measurement must be a finite
     /// positive length, the conversion factor finite and positive).
-    #[error("{file}: `{key}` = {}: expected {allowed}", num(*value))]
+    #[error("{}: `{}` = {}: expected {allowed}", echo(file), echo(key), num(*value))]
     BadValue {
         /// The file label.
         file: String,
@@ -113,7 +122,7 @@ pub enum BodyError {
     /// Measurements that are each valid but do not make a body: a level
     /// length not beyond the previous one, or a stadium the model cannot
     /// correct.
-    #[error("{file}: `{key}` = {} m: {reason}", num(*value))]
+    #[error("{}: `{}` = {} m: {reason}", echo(file), echo(key), num(*value))]
     Geometry {
         /// The file label.
         file: String,

@@ -4,14 +4,13 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use anyhow::anyhow;
 use landing::body::summary::{self, BodySummary};
 use landing::body::{figure, Shape};
 use landing::files::sweep_for;
 use landing::output;
 
 use super::failure::{usage, Failure};
-use super::flags::{load, Format};
+use super::flags::{load, TextFormat};
 use super::io::{file_flag, input_files, to_stdout, write_file_named};
 
 /// `landing body` flags.
@@ -20,11 +19,9 @@ pub struct Args {
     /// Problem file or built-in name with a [body] section.
     #[arg(default_value = "paper-gymnast")]
     problem: String,
-    /// Output format: table (default) or json.
-    // The shared `Format` also has csv, refused with a hint below: the
-    // help lists only the two this command writes.
-    #[arg(long, value_enum, hide_possible_values = true)]
-    format: Option<Format>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    format: TextFormat,
     /// Also write the stick figures of every shape (SVG) to this file.
     #[arg(long)]
     svg: Option<PathBuf>,
@@ -36,20 +33,11 @@ pub fn run(a: Args) -> Result<(), Failure> {
     // The document is the library's (`landing::body::summary`, also the
     // Python package's `Problem.body()`); this command only formats it.
     let doc = summary::summary(&problem).map_err(usage)?;
-    let format = match a.format {
-        None | Some(Format::Table) => Format::Table,
-        Some(Format::Json) => Format::Json,
-        Some(Format::Csv) => {
-            return Err(usage(anyhow!(
-                "flag --format = csv: expected table or json for body"
-            )))
-        }
-    };
     // The table or JSON goes to standard output: `--svg -` is refused.
     let svg_file = file_flag("--svg", a.svg.as_deref(), &input_files(&problem))?;
-    let text = match format {
-        Format::Json => output::json(&doc),
-        _ => table(&doc),
+    let text = match a.format {
+        TextFormat::Json => output::json(&doc),
+        TextFormat::Table => table(&doc),
     };
     // `summary` succeeded, so the problem has a body.
     if let (Some(path), Some(pb)) = (svg_file, &problem.body) {

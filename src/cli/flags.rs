@@ -4,24 +4,25 @@
 use anyhow::anyhow;
 use clap::{Args, ValueEnum};
 
-use landing::fmt::num;
+use landing::fmt::{echo, num};
 use landing::plan::{Objective, PlanSettings};
 use landing::{BalanceRule, Problem};
 
 use super::failure::{usage, Failure};
 
 /// A number flag's value parser: a finite number, the text echoed as typed
-/// when it is not (`1e400` reads as ∞; `nan`, `inf`).
+/// (capped, [`echo`]) when it is not (`1e400` reads as ∞; `nan`, `inf`).
 pub fn finite(text: &str) -> Result<f64, String> {
     let x: f64 = text
         .trim()
         .parse()
-        .map_err(|_| format!("expected a number, found `{text}`"))?;
+        .map_err(|_| format!("expected a number, found `{}`", echo(text)))?;
     if x.is_finite() {
         Ok(x)
     } else {
         Err(format!(
-            "expected a finite number, found `{text}` (reads as {x})"
+            "expected a finite number, found `{}` (reads as {x})",
+            echo(text)
         ))
     }
 }
@@ -113,6 +114,17 @@ pub enum Format {
     Table,
     /// Comma-separated values.
     Csv,
+    /// JSON.
+    Json,
+}
+
+/// `--format` of a command that writes no CSV to standard output (`body`,
+/// `flight`): its help and its refusal list only what it accepts.
+#[derive(Debug, Clone, Copy, ValueEnum, PartialEq, Default)]
+pub enum TextFormat {
+    /// Aligned columns for people.
+    #[default]
+    Table,
     /// JSON.
     Json,
 }

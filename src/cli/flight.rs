@@ -14,7 +14,7 @@ use landing::flight::NoLandingReason;
 use landing::output;
 
 use super::failure::{usage, Failure};
-use super::flags::{load, Format};
+use super::flags::{load, TextFormat};
 use super::io::{file_flag, input_files, same_target, to_stdout, write_files};
 
 /// `landing flight` flags.
@@ -28,11 +28,9 @@ pub struct Args {
     /// nominal `open_s`; not before the tuck is complete.
     #[arg(long, allow_hyphen_values = true, value_parser = super::flags::finite)]
     open_s: Option<f64>,
-    /// Output format: table (default) or json.
-    // The shared `Format` also has csv, refused with a hint below: the
-    // help lists only the two this command writes.
-    #[arg(long, value_enum, hide_possible_values = true)]
-    format: Option<Format>,
+    /// Output format (the trajectory CSV goes to --csv FILE).
+    #[arg(long, value_enum, default_value = "table")]
+    format: TextFormat,
     /// Also write the trajectory (CSV: t, CM x/y, trunk angle, the three
     /// joint angles, Icm, trunk rate) to this file.
     #[arg(long)]
@@ -44,15 +42,6 @@ pub struct Args {
 
 /// Fly, print, write.
 pub fn run(a: Args) -> Result<(), Failure> {
-    let format = match a.format {
-        None | Some(Format::Table) => Format::Table,
-        Some(Format::Json) => Format::Json,
-        Some(Format::Csv) => {
-            return Err(usage(anyhow!(
-                "flag --format = csv: expected table or json for flight (the trajectory CSV goes to --csv FILE)"
-            )))
-        }
-    };
     let problem = load(&a.problem)?;
     let inputs = input_files(&problem);
     let csv = file_flag("--csv", a.csv.as_deref(), &inputs)?;
@@ -73,9 +62,9 @@ pub fn run(a: Args) -> Result<(), Failure> {
     };
     let run = FlightRun::new(&problem, a.open_s).map_err(bad)?;
     let summary = run.summary().map_err(bad)?;
-    let text = match format {
-        Format::Json => output::json(&summary),
-        _ => table(&summary),
+    let text = match a.format {
+        TextFormat::Json => output::json(&summary),
+        TextFormat::Table => table(&summary),
     };
     // Both files or neither: a failure writes no file.
     let csv_text = csv.as_ref().map(|_| run.trajectory_csv());

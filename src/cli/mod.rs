@@ -62,6 +62,59 @@ enum Command {
     Flight(flight::Args),
 }
 
+/// Parse the command line. `--help` and `--version` print and exit 0 (a
+/// missing command prints the help, exit 2), as clap does; any other
+/// usage error is a [`Failure`] of one line, exit 2 ([`clap_message`]).
+pub fn parse() -> Result<Cli, Failure> {
+    use clap::error::ErrorKind;
+    Cli::try_parse().map_err(|e| match e.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => e.exit(),
+        _ => failure::usage(anyhow::anyhow!("{}", clap_message(&e))),
+    })
+}
+
+/// clap's message on one line, without its `error: ` (the caller adds
+/// `landing: error: `) or its usage line, each value it echoes capped
+/// ([`landing::fmt::echo`]), and the hint at `--help` last.
+fn clap_message(e: &clap::Error) -> String {
+    use clap::error::ContextValue;
+    let mut text = e.render().to_string();
+    let mut echoed: Vec<&str> = Vec::new();
+    for (_, value) in e.context() {
+        match value {
+            ContextValue::String(s) => echoed.push(s),
+            ContextValue::Strings(v) => echoed.extend(v.iter().map(String::as_str)),
+            _ => {}
+        }
+    }
+    // Longest first, so that a value holding another is cut whole.
+    echoed.sort_by_key(|s| std::cmp::Reverse(s.len()));
+    for s in echoed {
+        if s.chars().count() > landing::fmt::ECHO_MAX_CHARS {
+            text = text.replace(s, &landing::fmt::echo(s));
+        }
+    }
+    let parts: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .filter(|l| {
+            !l.is_empty() && !l.starts_with("Usage:") && !l.starts_with("For more information")
+        })
+        .collect();
+    let line = parts
+        .iter()
+        .map(|l| match l.strip_prefix("tip: ") {
+            Some(tip) => format!("; {tip}"),
+            None => format!(" {l}"),
+        })
+        .collect::<String>();
+    let line = line.trim_start();
+    let line = line.strip_prefix("error: ").unwrap_or(line);
+    format!("{line} (see --help)")
+}
+
 /// Run one parsed command line.
 pub fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {

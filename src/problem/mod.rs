@@ -17,6 +17,7 @@ use thiserror::Error;
 use crate::balance::BalanceRule;
 
 mod body;
+mod bounds;
 mod flight;
 mod read;
 
@@ -599,7 +600,9 @@ pub fn read_text(path: &Path) -> Result<String, ProblemError> {
 /// refusal of a non-regular file, e.g. "a Yeadon measurement file").
 pub(crate) fn read_text_of(path: &Path, expected: &'static str) -> Result<String, ProblemError> {
     use std::io::Read;
-    let file = path.display().to_string();
+    // The path may come from a problem's text (a Yeadon body's
+    // `measurements`): echoed capped.
+    let file = crate::fmt::echo(&path.display().to_string());
     let read_err = |e: std::io::Error| ProblemError::Read {
         file: file.clone(),
         reason: e.to_string(),

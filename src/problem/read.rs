@@ -11,17 +11,14 @@
 
 use toml::{Table, Value};
 
+use super::bounds::{round6_down, round6_up};
 use super::limits;
 use super::Limit;
 use super::{
     Dismount, Gymnast, ModelSettings, Problem, ProblemBody, ProblemError, Strategy, Uncertainty,
 };
 use crate::balance::BalanceRule;
-use crate::fmt::num;
-
-/// Longest echo of the input in a message (characters): a value, a key or
-/// the parser's own text is cut there with "…".
-const ECHO_MAX_CHARS: usize = 80;
+use crate::fmt::{cut, num, ECHO_MAX_CHARS};
 
 /// Parse and validate `text`; `file` names it in every error.
 pub(super) fn problem(text: &str, file: &str) -> Result<Problem, ProblemError> {
@@ -40,28 +37,10 @@ pub(super) fn problem(text: &str, file: &str) -> Result<Problem, ProblemError> {
 /// are short, but some quote the input.
 const PARSER_MAX_CHARS: usize = 200;
 
-/// `s` with every control character escaped (`\u{0}`), cut to
-/// [`ECHO_MAX_CHARS`] characters.
+/// `s` as a message echoes it ([`crate::fmt::echo`]: escaped, cut to
+/// [`ECHO_MAX_CHARS`] characters).
 pub(super) fn show_str(s: &str) -> String {
-    cut(s, ECHO_MAX_CHARS)
-}
-
-/// `s` with every control character escaped, cut to `max` characters
-/// with "…".
-fn cut(s: &str, max: usize) -> String {
-    let mut out = String::new();
-    for (k, c) in s.chars().enumerate() {
-        if k == max {
-            out.push('…');
-            break;
-        }
-        if c.is_control() {
-            out.push_str(&format!("\\u{{{:x}}}", c as u32));
-        } else {
-            out.push(c);
-        }
-    }
-    out
+    crate::fmt::echo(s)
 }
 
 /// A TOML value as shown in a message: numbers in short form
@@ -540,7 +519,7 @@ impl Reader<'_> {
                     "at most {} × gymnast.inertia_min_kg_m2 = {} kg m², so that some angular momentum turns \
                      the body at {} to {} rad/s over the inertia range",
                     num(spread),
-                    num(super::round6(spread * imin)),
+                    num(round6_down(spread * imin)),
                     num(limits::OMEGA0_MIN_RAD_S),
                     num(limits::OMEGA0_MAX_RAD_S)
                 ),
@@ -667,8 +646,8 @@ impl Reader<'_> {
                 "[lo, hi] in kg m²/s of one sign (positive backward, negative forward), lo <= hi, \
                  |lo|, |hi| in [{}, {}] (|H| / inertia_max_kg_m2 at least {} rad/s, |H| / inertia_min_kg_m2 \
                  at most {} rad/s)",
-                num(super::round6(h_min)),
-                num(super::round6(h_max)),
+                num(round6_up(h_min)),
+                num(round6_down(h_max)),
                 num(limits::OMEGA0_MIN_RAD_S),
                 num(limits::OMEGA0_MAX_RAD_S)
             ),
@@ -761,12 +740,12 @@ impl Reader<'_> {
     ) -> Result<Option<f64>, ProblemError> {
         let dotted = format!("{section}.{key}");
         let allowed = format!(
-            "a non-zero angular momentum (positive backward, negative a forward somersault) with |H| / {imax_name} \
-             at least {} rad/s and |H| / {imin_name} at most {} rad/s, that is |H| in [{}, {}] kg m²/s",
+            "a non-zero H, |H| in [{}, {}] kg m²/s, positive backward (|H| / {imax_name} at least {} rad/s, \
+             |H| / {imin_name} at most {} rad/s)",
+            num(round6_up(h_min)),
+            num(round6_down(h_max)),
             num(limits::OMEGA0_MIN_RAD_S),
-            num(limits::OMEGA0_MAX_RAD_S),
-            num(super::round6(h_min)),
-            num(super::round6(h_max))
+            num(limits::OMEGA0_MAX_RAD_S)
         );
         let Some(v) = t.get(key) else {
             return Ok(None);
@@ -806,7 +785,7 @@ impl Reader<'_> {
             &format!(
                 "at most {} s for this dismount: the body may turn at most {} rad during impact, \
                  and at its fastest touchdown rotation, H / inertia_min_kg_m2 = {} rad/s, it turns {} rad",
-                short(2.0 * limits::IMPACT_TURN_MAX_RAD / omega_max),
+                num(round6_down(2.0 * limits::IMPACT_TURN_MAX_RAD / omega_max)),
                 num(limits::IMPACT_TURN_MAX_RAD),
                 short(omega_max),
                 short(turn)
@@ -1128,26 +1107,41 @@ impl Reader<'_> {
         let shapes = self.shapes(t)?;
         // strategy.touchdown_shapes: two different names of [body.shapes].
         let names: Vec<&str> = shapes.iter().map(|n| n.name.as_str()).collect();
-        let mut rule = format!(
+        let rule = format!(
             "two different names of [body.shapes] ({}): the touchdown shape varies on the straight line between them",
             names.join(", ")
         );
         let explicit = strategy.and_then(|st| st.get("touchdown_shapes")).cloned();
         // A flight problem without the key: the line from the flight shape
-        // to the landing shape (docs/model.md §11).
-        let hint = " (without strategy.touchdown_shapes a flight problem's touchdown line runs from \
-                    technique.flight_shape to technique.landing_shape: give strategy.touchdown_shapes)";
-        let (key, v, hint) = match (explicit, default_line) {
-            (Some(v), _) => ("strategy.touchdown_shapes", v, ""),
-            (None, Some([a, b])) => {
-                rule.push_str(hint);
-                (
-                    "technique.landing_shape",
-                    Value::Array(vec![Value::String(a.clone()), Value::String(b.clone())]),
-                    hint,
+        // to the landing shape (docs/model.md §11). A refusal of that line
+        // names the missing key and says where the line came from.
+        let key = "strategy.touchdown_shapes";
+        let (v, derived) = match (explicit, default_line) {
+            (Some(v), _) => (v, false),
+            (None, Some([a, b])) => (
+                Value::Array(vec![Value::String(a.clone()), Value::String(b.clone())]),
+                true,
+            ),
+            (None, None) => return Err(self.missing(key, &rule)),
+        };
+        // `rule` and why this line breaks it (`detail`, after the names).
+        let refuse = |rule: &str, [a, b]: [&str; 2], detail: &str| {
+            let (a, b) = (show_str(a), show_str(b));
+            if derived {
+                self.missing(
+                    key,
+                    &format!(
+                        "{rule}; the default line, `{a}` (technique.flight_shape) to `{b}` \
+                         (technique.landing_shape), {detail}"
+                    ),
+                )
+            } else {
+                self.invalid(
+                    key,
+                    show(&v),
+                    &format!("{rule}; from `{a}` to `{b}` it {detail}"),
                 )
             }
-            (None, None) => return Err(self.missing("strategy.touchdown_shapes", &rule)),
         };
         let v = &v;
         let pick: Option<Vec<&NamedShape>> = match v {
@@ -1162,6 +1156,10 @@ impl Reader<'_> {
         };
         let [a, b] = match pick.as_deref() {
             Some([a, b]) if a.name != b.name => [(*a).clone(), (*b).clone()],
+            _ if derived => {
+                let names = default_line.map_or(["", ""], |[a, b]| [a.as_str(), b.as_str()]);
+                return Err(refuse(&rule, names, "is one shape"));
+            }
             _ => return Err(self.invalid(key, show(v), &rule)),
         };
         let mut problem_body = ProblemBody {
@@ -1188,13 +1186,11 @@ impl Reader<'_> {
             nodes.reverse();
         }
         if let Some(w) = nodes.windows(2).find(|w| w[1].1[0] <= w[0].1[0]) {
-            return Err(self.invalid(
-                key,
-                show(v),
+            return Err(refuse(
+                "two shapes with Icm strictly monotone between them",
+                [&a.name, &b.name],
                 &format!(
-                    "two shapes between which Icm changes strictly monotonically; from `{}` to `{}` it does not (Icm = {} kg m² at s = {} and {} kg m² at s = {}): choose shapes so that Icm only grows (or only shrinks) along the line{hint}",
-                    a.name,
-                    b.name,
+                    "is not (Icm {} kg m² at s = {}, {} at s = {})",
                     num(super::round6(w[0].1[0])),
                     num(super::round6(w[0].0)),
                     num(super::round6(w[1].1[0])),
@@ -1204,12 +1200,14 @@ impl Reader<'_> {
         }
         let max_foot = toe_m.max(heel_m);
         if let Some((s_bad, [icm, r])) = nodes.iter().find(|(_, p)| p[1] <= max_foot) {
-            return Err(self.invalid(
-                key,
-                show(v),
+            return Err(refuse(
                 &format!(
-                    "shapes whose ankle-to-CM distance r exceeds toe_m and heel_m (max {}) along the line; r = {} m at s = {} (Icm {}){hint}",
-                    num(max_foot),
+                    "shapes whose ankle-to-CM distance r exceeds toe_m and heel_m (max {}) along the line",
+                    num(max_foot)
+                ),
+                [&a.name, &b.name],
+                &format!(
+                    "has r = {} m at s = {} (Icm {})",
                     num(super::round6(*r)),
                     num(super::round6(*s_bad)),
                     num(super::round6(*icm))
@@ -1486,13 +1484,9 @@ impl Reader<'_> {
                 &format!("uncertainty.{k}"),
                 show(v),
                 &format!(
-                    "no touchdown spread on a problem with [takeoff]: the flight determines the touchdown \
-                     timing, Icm and velocities; give the spread of its inputs instead ({})",
-                    FLIGHT_UNCERTAINTY_KEYS
-                        .iter()
-                        .map(|k| format!("uncertainty.{k}"))
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    "no touchdown spread with [takeoff] (the flight sets it); spreads of the flight's inputs are \
+                     uncertainty.{{{}}}",
+                    FLIGHT_UNCERTAINTY_KEYS.join(", ")
                 ),
             ));
         }
@@ -1649,11 +1643,10 @@ impl Reader<'_> {
         let h_min = limits::OMEGA0_MIN_RAD_S * loosest;
         let h_key = "angular_momentum_kg_m2_s";
         let h_rule = format!(
-            "a non-zero angular momentum (positive backward, negative a forward somersault), or [lo, hi] of one \
-             sign with lo <= hi, |H| in [{}, {}] kg m²/s ({} rad/s at the loosest Icm of the flight's and the \
-             touchdown line's shapes, {} kg m², to {} rad/s at the tightest, {} kg m²)",
-            num(super::round6(h_min)),
-            num(super::round6(h_max)),
+            "a non-zero H or [lo, hi] of one sign, lo <= hi, |H| in [{}, {}] kg m²/s, positive backward ({} rad/s \
+             at the loosest Icm of the shapes, {} kg m², to {} rad/s at the tightest, {})",
+            num(round6_up(h_min)),
+            num(round6_down(h_max)),
             num(limits::OMEGA0_MIN_RAD_S),
             num(super::round6(loosest)),
             num(limits::OMEGA0_MAX_RAD_S),

@@ -1092,24 +1092,24 @@ fn forward_problem_plans_as_the_mirror_of_the_backward_one() {
 }
 
 /// `flight --help` and `body --help` listed csv among `--format`'s values,
-/// which both refuse (the sweep of 2026-12-22): the help names the two they
-/// write, and csv is still refused with its hint.
+/// which both refuse (the sweep of 2026-12-22): the help lists only the
+/// two they write (their own value list), and csv is refused by it.
 #[test]
 fn flight_and_body_help_offer_only_the_formats_they_write() {
     use crate::common::{landing, stderr_with, stdout_ok};
     for command in ["flight", "body"] {
-        let help =
-            String::from_utf8(stdout_ok(landing().args([command, "--help"]))).expect("utf-8");
+        let help = String::from_utf8(stdout_ok(landing().args([command, "-h"]))).expect("utf-8");
         let line = help
             .lines()
             .find(|l| l.contains("--format"))
             .expect("a --format line");
-        assert!(
-            line.contains("table (default) or json") && !line.contains("csv"),
-            "{line}"
-        );
+        assert!(line.contains("[possible values: table, json]"), "{line}");
+        // Issue 23, item 10: the refusal is one line of ours, listing what
+        // is accepted.
         let err = stderr_with(landing().args([command, "--format", "csv"]), 2);
-        assert!(err.contains("expected table or json"), "{err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.starts_with("landing: error: "), "{err}");
+        assert!(err.contains("[possible values: table, json]"), "{err}");
     }
 }
 

@@ -11,6 +11,7 @@ mod flight;
 mod flight_cli;
 mod flight_plan;
 mod impact;
+mod messages;
 mod outputs;
 mod plan;
 mod plan_hardening;

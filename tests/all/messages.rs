@@ -1,0 +1,265 @@
+//! Issue 23, items 7–10: messages are one line, short, naming the right
+//! key; echoes of the user's text are capped; a bound a refusal shows is
+//! itself allowed.
+
+use std::fs;
+use std::path::Path;
+
+use crate::common::{landing, stderr_with};
+
+const FLIGHT: &str = include_str!("../../problems/flight/floor-double-back-tuck.toml");
+const DOUBLE: &str = include_str!("../../problems/paper-double.toml");
+const YEADON: &str = include_str!("../../problems/bodies/yeadon-gymnast-f160.toml");
+const YEADON_FILE: &str = include_str!("../../problems/bodies/gymnast-f160.txt");
+
+/// The longest message the issue allows (characters), for a problem named
+/// as short as the issue's reproductions (`flight.toml` in the working
+/// folder): the folder of a temporary directory is added to it here.
+const MESSAGE_MAX_CHARS: usize = 300;
+
+/// `text` with the line starting `key = ` replaced by `key = value`.
+fn with(text: &str, key: &str, value: &str) -> String {
+    let prefix = format!("{key} = ");
+    let mut found = false;
+    let out: Vec<String> = text
+        .lines()
+        .map(|l| {
+            if l.starts_with(&prefix) {
+                found = true;
+                format!("{key} = {value}")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    assert!(found, "no line {key} = …");
+    out.join("\n") + "\n"
+}
+
+/// Run `landing ARGS… FILE` on `text` written to `dir/flight.toml`; the
+/// exit status and standard error with the folder's name taken out (so
+/// its length is the message's for `flight.toml` in the working folder).
+fn run(dir: &Path, text: &str, args: &[&str]) -> (Option<i32>, String) {
+    let file = dir.join("flight.toml");
+    fs::write(&file, text).expect("write");
+    let out = landing().args(args).arg(&file).output().expect("runs");
+    let err = String::from_utf8_lossy(&out.stderr).replace(&format!("{}/", dir.display()), "");
+    (out.status.code(), err.trim_end().to_string())
+}
+
+/// Refused (exit 2) with one line, at most [`MESSAGE_MAX_CHARS`], that
+/// holds every one of `needles`.
+fn refused(dir: &Path, text: &str, args: &[&str], needles: &[&str]) -> String {
+    let (code, err) = run(dir, text, args);
+    assert_eq!(code, Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.chars().count() <= MESSAGE_MAX_CHARS,
+        "{} characters: {err}",
+        err.chars().count()
+    );
+    for n in needles {
+        assert!(err.contains(n), "no {n:?} in: {err}");
+    }
+    err
+}
+
+/// Item 8: the sweep's long or misnamed messages, each at most 300
+/// characters and naming the key at fault.
+#[test]
+fn problem_messages_are_short_and_name_the_key() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let d = dir.path();
+    let h = "angular_momentum_kg_m2_s";
+    let cases: Vec<(String, &[&str], Vec<&str>)> = vec![
+        (
+            with(FLIGHT, h, "1000"),
+            &["body"],
+            vec!["key `takeoff.angular_momentum_kg_m2_s` = 1000"],
+        ),
+        (
+            with(FLIGHT, h, "[60, 298.999]"),
+            &["body"],
+            vec!["key `takeoff.angular_momentum_kg_m2_s` = [60, 298.999]"],
+        ),
+        (
+            format!("{FLIGHT}\n[uncertainty]\nicm_kg_m2 = 0.1\n"),
+            &["body"],
+            vec![
+                "key `uncertainty.icm_kg_m2` = 0.1",
+                "uncertainty.{takeoff_vx_m_s",
+            ],
+        ),
+        (
+            with(FLIGHT, "touchdown_shapes", "[\"tuck\", \"layout\"]"),
+            &["body"],
+            vec![
+                "key `strategy.touchdown_shapes` = [\"tuck\", \"layout\"]",
+                "monotone",
+            ],
+        ),
+        (
+            with(DOUBLE, h, "1000"),
+            &["window", "--omega-steps", "1"],
+            vec!["key `dismount.angular_momentum_kg_m2_s` = 1000"],
+        ),
+        (
+            with(DOUBLE, h, "1000")
+                .replace(h, "angular_momentum_range_kg_m2_s")
+                .replace("= 1000", "= [1, 1000]"),
+            &["window", "--omega-steps", "1"],
+            vec!["key `dismount.angular_momentum_range_kg_m2_s` = [1, 1000]"],
+        ),
+    ];
+    for (text, args, needles) in &cases {
+        refused(d, text, args, needles);
+    }
+    // No touchdown line given: the default line (flight shape → landing
+    // shape, tuck → layout, not monotone in Icm) is refused naming the
+    // missing key, not technique.landing_shape with a value it never had.
+    let no_line: String = FLIGHT
+        .lines()
+        .filter(|l| !l.starts_with("touchdown_shapes") && !l.starts_with("[strategy]"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let err = refused(
+        d,
+        &no_line,
+        &["body"],
+        &[
+            "missing key `strategy.touchdown_shapes`",
+            "`tuck` (technique.flight_shape)",
+        ],
+    );
+    assert!(!err.contains("key `technique.landing_shape`"), "{err}");
+}
+
+/// The numbers of `[lo, hi]` after `after` in `message`.
+fn range_after(message: &str, after: &str) -> [String; 2] {
+    let rest = &message[message.find(after).expect(after) + after.len()..];
+    let inner = &rest[..rest.find(']').expect("]")];
+    let mut parts = inner.split(", ").map(str::to_string);
+    [parts.next().expect("lo"), parts.next().expect("hi")]
+}
+
+/// One unit of the sixth significant figure of `x` (how the bounds are
+/// rounded).
+fn unit6(x: f64) -> f64 {
+    10f64.powi(x.abs().log10().floor() as i32 - 5)
+}
+
+/// Item 9: the |H| bounds a refusal shows load, both signs, single values
+/// and a range; one unit of their sixth figure beyond is refused. (The
+/// flight example refused 13.6677 and 182.908, the bounds it showed.)
+#[test]
+fn angular_momentum_bounds_shown_load() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let d = dir.path();
+    let h = "angular_momentum_kg_m2_s";
+    for (base, args) in [
+        (FLIGHT, &["body"][..]),
+        (DOUBLE, &["window", "--omega-steps", "1"][..]),
+    ] {
+        let err = refused(d, &with(base, h, "1000"), args, &["|H| in ["]);
+        let [lo, hi] = range_after(&err, "|H| in [");
+        let (l, u): (f64, f64) = (lo.parse().expect("lo"), hi.parse().expect("hi"));
+        for ok in [lo.clone(), hi.clone(), format!("-{lo}"), format!("-{hi}")] {
+            let (code, err) = run(d, &with(base, h, &ok), args);
+            assert_eq!(code, Some(0), "H = {ok}: {err}");
+        }
+        if base == FLIGHT {
+            let (code, err) = run(d, &with(base, h, &format!("[{lo}, {hi}]")), args);
+            assert_eq!(code, Some(0), "H = [{lo}, {hi}]: {err}");
+        }
+        for bad in [l - unit6(l), u + unit6(u)] {
+            let (code, err) = run(d, &with(base, h, &format!("{bad}")), args);
+            assert_eq!(code, Some(2), "H = {bad}: {err}");
+        }
+    }
+}
+
+/// Item 9: the longest impact a refusal shows (`at most X s`) loads. With
+/// H = 200 kg m²/s the fastest touchdown rotation is 200 / 6.63 rad/s, so
+/// the bound, 2 × 1 rad / that, has more than six figures.
+#[test]
+fn impact_duration_bound_shown_loads() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let d = dir.path();
+    let args = &["window", "--omega-steps", "1"];
+    let base = with(DOUBLE, "angular_momentum_kg_m2_s", "200");
+    let err = refused(
+        d,
+        &with(&base, "impact_duration_s", "0.09"),
+        args,
+        &["at most "],
+    );
+    let rest = &err[err.find("at most ").expect("at most") + 8..];
+    let most = &rest[..rest.find(' ').expect("space")];
+    let (code, err) = run(d, &with(&base, "impact_duration_s", most), args);
+    assert_eq!(code, Some(0), "impact_duration_s = {most}: {err}");
+}
+
+/// Item 10: clap's refusals are one line of ours (`landing: error: `, exit
+/// 2), without the usage block; help and version still print and exit 0.
+#[test]
+fn command_line_refusals_are_one_line() {
+    for args in [
+        &["flight", "--format", "xyz"][..],
+        &["flight", "--bogus"],
+        &["nope"],
+        &["window", "--omega-steps", "-3"],
+        &["plan", "--samples", "abc"],
+        &["report"],
+    ] {
+        let err = stderr_with(landing().args(args), 2);
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("landing: error: "), "{args:?}: {err}");
+        assert!(!err.contains("Usage:"), "{args:?}: {err}");
+        assert!(err.chars().count() <= MESSAGE_MAX_CHARS, "{args:?}: {err}");
+    }
+    landing().arg("--help").assert().success();
+    landing().arg("--version").assert().success();
+    landing().args(["flight", "--help"]).assert().success();
+}
+
+/// Item 7: a user's long text comes back cut at 80 characters: a 400-digit
+/// `--open-s` (read as ∞), a 500 kB line of a Yeadon file, a 100 kB
+/// `body.measurements` path.
+#[test]
+fn long_echoes_are_capped() {
+    let digits = "1".repeat(400);
+    let cut = format!("{}…", "1".repeat(80));
+    let err = stderr_with(landing().args(["flight", "--open-s", &digits]), 2);
+    assert!(
+        err.contains(&cut) && !err.contains(&format!("{cut}1")),
+        "{err}"
+    );
+    assert!(err.chars().count() <= MESSAGE_MAX_CHARS, "{err}");
+    let err = stderr_with(landing().args(["plan", "--samples", &digits]), 2);
+    assert!(err.contains(&cut), "{err}");
+    assert!(err.chars().count() <= MESSAGE_MAX_CHARS, "{err}");
+
+    let dir = tempfile::tempdir().expect("tempdir");
+    let d = dir.path();
+    let line = "x".repeat(500_000);
+    fs::write(
+        d.join("g.txt"),
+        YEADON_FILE.replace("Ls1L: 12.0", &format!("Ls1L: 12.0\n{line}")),
+    )
+    .expect("write");
+    let problem = YEADON.replace("\"gymnast-f160.txt\"", "\"g.txt\"");
+    let (code, err) = run(d, &problem, &["body"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains(&format!("{}…", "x".repeat(80))), "{err}");
+    assert!(err.chars().count() <= MESSAGE_MAX_CHARS, "{err}");
+
+    let path = "a/".repeat(50_000);
+    let problem = YEADON.replace("\"gymnast-f160.txt\"", &format!("\"{path}\""));
+    let (code, err) = run(d, &problem, &["body"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.chars().count() <= 500,
+        "{} characters",
+        err.chars().count()
+    );
+}
