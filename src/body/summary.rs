@@ -45,6 +45,14 @@ pub struct BodySummary {
     pub formulas: Option<String>,
     /// Body mass (kg).
     pub mass_kg: f64,
+    /// Where a Yeadon body's mass comes from: `"totalmass"` (the file's
+    /// weighed mass, every density scaled to it) or `"densities"`
+    /// (Dempster's densities as they are: the file has no `totalmass`, or
+    /// one not positive, which the yeadon package reads as "not weighed");
+    /// `None` for de Leva.
+    pub mass_from: Option<String>,
+    /// A Yeadon file's `totalmass` as written (kg, any sign), if it has one.
+    pub totalmass_kg: Option<f64>,
     /// Stature (m), when given.
     pub height_m: Option<f64>,
     /// Ankle to toe, horizontal (m).
@@ -95,15 +103,32 @@ pub fn summary(problem: &Problem) -> Result<BodySummary, NoBody> {
             }
         })
         .collect();
-    let formulas = match &pb.model {
-        BodyModel::Yeadon { formulas, .. } => Some(formulas.clone()),
-        BodyModel::DeLeva => None,
+    let (formulas, mass_from, totalmass_kg) = match &pb.model {
+        BodyModel::Yeadon {
+            formulas,
+            totalmass_kg,
+            ..
+        } => (
+            Some(formulas.clone()),
+            Some(
+                if totalmass_kg.is_some_and(|m| m > 0.0) {
+                    "totalmass"
+                } else {
+                    "densities"
+                }
+                .to_string(),
+            ),
+            *totalmass_kg,
+        ),
+        BodyModel::DeLeva => (None, None, None),
     };
     Ok(BodySummary {
         problem: problem.name.clone(),
         model: pb.model.name().to_string(),
         formulas,
         mass_kg: pb.mass_kg,
+        mass_from,
+        totalmass_kg,
         height_m: pb.height_m,
         toe_m: problem.gymnast.toe_m,
         heel_m: problem.gymnast.heel_m,

@@ -71,8 +71,10 @@
 //! density is multiplied by `totalmass / m`, `m` the model's mass with
 //! Dempster's densities, so the body weighs `totalmass` and every mass and
 //! moment of inertia scales by that ratio (the CM does not move). When it
-//! is absent or not positive (the package's template writes `-1`), the
-//! densities are used as they are. `totalmass` is in kg and not converted
+//! is absent or not positive (the package's template writes `-1` and
+//! documents a value not above 0 as "not weighed"), the densities are used
+//! as they are, and `landing body` says so (it is not refused: a file made
+//! for the package must load here the same). `totalmass` is in kg and not converted
 //! by `measurementconversionfactor`.
 
 use std::f64::consts::PI;
@@ -136,6 +138,7 @@ pub struct YeadonMeasurements {
     file: String,
     conversion_factor: f64,
     total_mass_kg: Option<f64>,
+    total_mass_written_kg: Option<f64>,
     values_m: [f64; 95],
 }
 
@@ -249,6 +252,7 @@ impl YeadonMeasurements {
             file: file_label.to_owned(),
             conversion_factor,
             total_mass_kg: total_mass.filter(|m| *m > 0.0),
+            total_mass_written_kg: total_mass,
             values_m,
         })
     }
@@ -277,6 +281,14 @@ impl YeadonMeasurements {
     /// The weighed mass the densities are scaled to, if given and positive (kg).
     pub fn total_mass_kg(&self) -> Option<f64> {
         self.total_mass_kg
+    }
+
+    /// `totalmass` as the file writes it, whatever its sign (`None` if
+    /// absent): a value not positive is the package's "not weighed" (its
+    /// template writes `-1`), so the densities are used as they are, and
+    /// the body's summary says so.
+    pub fn total_mass_written_kg(&self) -> Option<f64> {
+        self.total_mass_written_kg
     }
 
     /// Measurement `name` in metres, as in the file (not averaged), or

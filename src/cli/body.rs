@@ -53,17 +53,34 @@ pub fn run(a: Args) -> Result<(), Failure> {
     to_stdout(&text)
 }
 
+/// Where a Yeadon body's mass comes from, for the table: the file's
+/// `totalmass`, or Dempster's densities (and why, when the file has a
+/// `totalmass` that is not positive).
+fn mass_source(d: &BodySummary) -> String {
+    match (d.mass_from.as_deref(), d.totalmass_kg) {
+        (Some("totalmass"), _) => " (the file's totalmass)".to_string(),
+        (Some(_), Some(m)) => format!(
+            " (Dempster's densities: the file's totalmass {} is not positive, read as not weighed, as the \
+             yeadon package reads it)",
+            landing::fmt::num(m)
+        ),
+        (Some(_), None) => " (Dempster's densities: the file has no totalmass)".to_string(),
+        (None, _) => String::new(),
+    }
+}
+
 fn table(d: &BodySummary) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "{}", output::printable(&d.problem));
     let _ = writeln!(
         s,
-        "model {}{}; mass {:.3} kg{}; foot: toe {:.4} m, heel {:.4} m; standing CM height {:.4} m",
+        "model {}{}; mass {:.3} kg{}{}; foot: toe {:.4} m, heel {:.4} m; standing CM height {:.4} m",
         d.model,
         d.formulas
             .as_ref()
             .map_or(String::new(), |f| format!(" ({f} formulas)")),
         d.mass_kg,
+        mass_source(d),
         d.height_m
             .map_or(String::new(), |h| format!(", height {h} m")),
         d.toe_m,

@@ -69,6 +69,10 @@ pub enum BodyModel {
         measurements: String,
         /// `formulas`: `"corrected"` (default) or `"yeadon-package"`.
         formulas: String,
+        /// The file's `totalmass` as written (kg, any sign; `None` if
+        /// absent): densities scaled to it when positive, used as they are
+        /// otherwise ([`crate::body::yeadon`], "`totalmass`").
+        totalmass_kg: Option<f64>,
     },
 }
 

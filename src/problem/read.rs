@@ -1070,6 +1070,7 @@ impl Reader<'_> {
                     BodyModel::Yeadon {
                         measurements: given.to_string(),
                         formulas: formulas_name.to_string(),
+                        totalmass_kg: m.total_mass_written_kg(),
                     },
                     height,
                 )

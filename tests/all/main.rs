@@ -20,3 +20,4 @@ mod reproduction;
 mod sweep;
 mod techniques;
 mod windows;
+mod yeadon_totalmass;
