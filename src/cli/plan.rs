@@ -14,7 +14,9 @@ use landing::plan::Plan;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format, PlannerFlags};
-use super::io::{input_files, one_line, out_file, out_file_named, same_target, Sink};
+use super::io::{
+    input_files, one_line, out_file, out_file_named, same_target, write_files, Sink,
+};
 use super::progress::Ticker;
 
 /// `landing plan` flags.
@@ -192,7 +194,16 @@ pub fn run(a: Args) -> Result<(), Failure> {
             };
             output::no_posture_svg(name, why)
         });
-        svg_sink.emit_named("--svg", &svg)?;
+        // With both files: both or neither (a failure writes no file).
+        return match (&sink, &svg_sink) {
+            (Sink::File(out), Sink::File(svg_path)) => {
+                write_files(&[("--out", out, &text), ("--svg", svg_path, &svg)])
+            }
+            _ => {
+                svg_sink.emit_named("--svg", &svg)?;
+                sink.emit(&text)
+            }
+        };
     }
     sink.emit(&text)
 }
