@@ -14,9 +14,7 @@ use landing::plan::Plan;
 
 use super::failure::{usage, Failure};
 use super::flags::{load, Format, PlannerFlags};
-use super::io::{
-    input_files, one_line, out_file, out_file_named, same_target, write_files, Sink,
-};
+use super::io::{input_files, one_line, out_file, out_file_named, same_target, write_files, Sink};
 use super::progress::Ticker;
 
 /// `landing plan` flags.

@@ -240,9 +240,18 @@ fn samples_are_the_sequential_normal_pairs() {
         assert_eq!(samples.len(), n);
         assert_eq!(bits(&samples.draws(0..n)), bits(&expected));
         assert_eq!(bits(&Samples::shared(seed, n).draws(0..n)), bits(&expected));
-        for (a, b) in [(0, 1), (65_535, 65_537), (n / 3, n / 3 + 200_001), (n.saturating_sub(7), n)] {
+        for (a, b) in [
+            (0, 1),
+            (65_535, 65_537),
+            (n / 3, n / 3 + 200_001),
+            (n.saturating_sub(7), n),
+        ] {
             let (a, b) = (a.min(n), b.min(n));
-            assert_eq!(bits(&samples.draws(a..b)), bits(&expected[a..b]), "{a}..{b}");
+            assert_eq!(
+                bits(&samples.draws(a..b)),
+                bits(&expected[a..b]),
+                "{a}..{b}"
+            );
         }
         // Runs come in order and cover the range exactly.
         let mut next = 1;
@@ -410,7 +419,10 @@ fn a_long_plan_shows_its_progress_on_standard_error() {
     };
     let (shown_out, shown) = run(Some("0"));
     for k in ["plan [1/2] paper-single: ", "plan [2/2] paper-double: "] {
-        let line = shown.lines().find(|l| l.starts_with(k)).unwrap_or_else(|| panic!("{shown}"));
+        let line = shown
+            .lines()
+            .find(|l| l.starts_with(k))
+            .unwrap_or_else(|| panic!("{shown}"));
         assert!(line.contains(" million samples evaluated, "), "{line}");
     }
     let (quiet_out, quiet) = run(None);
