@@ -9,7 +9,7 @@
 //! upper: `θmax(u) − θ0'`; a vanished interval or a perturbation outside the
 //! model's domain counts as `−1`). Its Hasofer–Lind design point, the
 //! nearest boundary point to the origin, is found by a sequential convex
-//! loop: linearise `d` at `u_k` (central differences, step 1e-3) and solve
+//! loop: linearise `d` at `u_k` (differences of step 1e-3) and solve
 //! with clarabel the second-order cone program
 //!
 //! ```text
@@ -25,6 +25,14 @@
 //! other than `Solved` (`AlmostSolved` included) ends the loop as a failure
 //! with that status. A conic radius that a sampled ray still falls more
 //! than 0.5 % inside after the rounds below is `Failed` too.
+//!
+//! The loop stays in the box where no input is clamped
+//! ([`Perturbed::smooth_bounds`]: `Icm + σ_Icm u₁` in the body's range),
+//! the box's bounds added to the program and differences taken one-sided
+//! at its faces. Beyond a face `d` is flat (the same body), so the nearest
+//! falling point lies in the box, and across the face `d` has a kink that
+//! the loop, stepping to and fro, never converged on (issue 23, item 13:
+//! targets at `Imax`, where the face is `u₁ = 0`).
 //!
 //! The loop is local, so it is started from several points: the origin
 //! towards each boundary, and the first falls along the sampled rays below.
@@ -102,6 +110,7 @@ impl Perturbed<'_> {
                 hi
             }
         };
+        let bounds = self.smooth_bounds(c);
         let mut conic: Option<(f64, [f64; 5])> = None;
         let mut failure = String::from("no start reached a boundary");
         let mut consider =
@@ -115,7 +124,7 @@ impl Perturbed<'_> {
                 Err(reason) => failure = reason,
             };
         for side in 0..2 {
-            consider(design_point(&|u| d(side, u), [0.0; 5]), &mut conic);
+            consider(design_point(&|u| d(side, u), [0.0; 5], &bounds), &mut conic);
         }
 
         let dirs = self.ray_directions(seed);
@@ -161,7 +170,7 @@ impl Perturbed<'_> {
                 let beyond = start.map(|x| x * (1.0 + 1e-3));
                 let (lo, hi) = self.distances(c, &beyond, iv);
                 let side = if lo <= hi { 0 } else { 1 };
-                consider(design_point(&|u| d(side, u), start), &mut conic);
+                consider(design_point(&|u| d(side, u), start, &bounds), &mut conic);
             }
         }
         let conic = conic_outcome(conic.map(|(k, _)| k), sampled, failure);
@@ -172,6 +181,29 @@ impl Perturbed<'_> {
             },
         };
         (conic, sampled)
+    }
+
+    /// The box of `u` on which no perturbed input is clamped, `[lo, hi]` per
+    /// coordinate: `Icm + σ_Icm u₁` within the body's range (`lo ≤ 0 ≤ hi`,
+    /// since `Icm` is in it), every other coordinate free.
+    ///
+    /// Outside the box `d(u) = d(P u)`, `P` the projection onto the box,
+    /// and `‖P u‖ ≤ ‖u‖`: the nearest falling point lies in the box, so the
+    /// design point is sought there, where `d` is smooth. Across its face
+    /// `d` has a kink (at `Icm = Imax`, the planner's usual target, the face
+    /// is `u₁ = 0`), and a loop that steps across it alternates between the
+    /// two sides' linearisations without converging (issue 23, item 13).
+    fn smooth_bounds(&self, c: Choice) -> Bounds {
+        let mut b = [[f64::NEG_INFINITY, f64::INFINITY]; 5];
+        let s = self.sigma[1];
+        if s > 0.0 {
+            let g = &self.problem.gymnast;
+            b[1] = [
+                ((g.inertia_min_kg_m2 - c.icm) / s).min(0.0),
+                ((g.inertia_max_kg_m2 - c.icm) / s).max(0.0),
+            ];
+        }
+        b
     }
 
     /// [`RAYS`] seeded unit directions in the uncertain coordinates.
@@ -298,13 +330,24 @@ fn conic_outcome(conic: Option<f64>, sampled: Option<f64>, failure: String) -> R
     }
 }
 
-/// The design point of `d(u) ≤ 0` reached from `start` by the sequential
-/// convex loop of the module docs, or why none was.
-fn design_point(d: &impl Fn(&[f64; 5]) -> f64, start: [f64; 5]) -> Result<[f64; 5], String> {
+/// `[lo, hi]` for each coordinate of `u` ([`Perturbed::smooth_bounds`]).
+type Bounds = [[f64; 2]; 5];
+
+/// The design point of `d(u) ≤ 0` within `bounds` reached from `start`
+/// (projected onto them) by the sequential convex loop of the module docs,
+/// or why none was.
+fn design_point(
+    d: &impl Fn(&[f64; 5]) -> f64,
+    start: [f64; 5],
+    bounds: &Bounds,
+) -> Result<[f64; 5], String> {
     let mut u = start;
+    for (x, [lo, hi]) in u.iter_mut().zip(bounds) {
+        *x = x.clamp(*lo, *hi);
+    }
     for _ in 0..MAX_STEPS {
         let dk = d(&u);
-        let g = gradient(d, &u);
+        let g = gradient(d, &u, bounds);
         let gn = norm(&g);
         if !(dk.is_finite() && gn.is_finite()) {
             return Err("boundary distance not finite".to_string());
@@ -319,7 +362,8 @@ fn design_point(d: &impl Fn(&[f64; 5]) -> f64, start: [f64; 5]) -> Result<[f64; 
         let w_k = u.map(|x| x / scale);
         let gu: f64 = ghat.iter().zip(&u).map(|(a, x)| a * x).sum();
         let rhs = (gu - dk / gn) / scale;
-        let w = socp_step(&w_k, &ghat, rhs, 1.5)?;
+        let w_bounds = bounds.map(|b| b.map(|x| x / scale));
+        let w = socp_step(&w_k, &ghat, rhs, 1.5, &w_bounds)?;
         let next = w.map(|x| x * scale);
         let step = norm(&[
             next[0] - u[0],
@@ -333,7 +377,7 @@ fn design_point(d: &impl Fn(&[f64; 5]) -> f64, start: [f64; 5]) -> Result<[f64; 
         }
         u = next;
         if step <= 1e-8 * scale {
-            let (dk, gn) = (d(&u), norm(&gradient(d, &u)));
+            let (dk, gn) = (d(&u), norm(&gradient(d, &u, bounds)));
             if dk.abs() <= 1e-6 * gn * norm(&u) {
                 return Ok(u);
             }
@@ -347,35 +391,102 @@ fn design_point(d: &impl Fn(&[f64; 5]) -> f64, start: [f64; 5]) -> Result<[f64; 
     ))
 }
 
-/// Central-difference gradient of `d` at `u` (step 1e-3 standard
-/// deviations; `d` is smooth on that scale away from a vanishing interval).
-fn gradient(d: &impl Fn(&[f64; 5]) -> f64, u: &[f64; 5]) -> [f64; 5] {
+/// Gradient of `d` at `u` by differences of step 1e-3 standard deviations
+/// (`d` is smooth on that scale away from a vanishing interval): central,
+/// or one-sided of the same order, `±(3 d(u) − 4 d(u ∓ h) + d(u ∓ 2h)) /
+/// 2h`, where a central point would leave `bounds` (beyond them a clamp
+/// makes `d` flat, and a difference across the kink is half the slope).
+fn gradient(d: &impl Fn(&[f64; 5]) -> f64, u: &[f64; 5], bounds: &Bounds) -> [f64; 5] {
     let h = 1e-3;
+    let at = |j: usize, by: f64| {
+        let mut p = *u;
+        p[j] += by;
+        d(&p)
+    };
     let mut g = [0.0; 5];
     for (j, gj) in g.iter_mut().enumerate() {
-        let mut p = *u;
-        p[j] += h;
-        let mut m = *u;
-        m[j] -= h;
-        *gj = (d(&p) - d(&m)) / (2.0 * h);
+        let [lo, hi] = bounds[j];
+        let (up, down) = (u[j] + h <= hi, u[j] - h >= lo);
+        *gj = if up == down {
+            (at(j, h) - at(j, -h)) / (2.0 * h)
+        } else {
+            let s = if up { 1.0 } else { -1.0 };
+            s * (4.0 * at(j, s * h) - 3.0 * d(u) - at(j, 2.0 * s * h)) / (2.0 * h)
+        };
     }
     g
 }
 
-/// One conic subproblem: `min ‖w‖ s.t. ĝ·w ≤ rhs, |w − w_k|∞ ≤ box`: in
-/// closed form when the box does not bind, else by clarabel as
-/// `min qᵀx s.t. b − A x ∈ K` with `x = [t, w₀..w₄]`.
-fn socp_step(wk: &[f64; 5], g: &[f64; 5], rhs: f64, half_box: f64) -> Result<[f64; 5], String> {
-    // Without the box the program's optimum is the half-space's point
-    // nearest the origin: 0 if it is feasible, else `rhs ĝ / |ĝ|²`. Inside
-    // the box it is the optimum with the box too (the box only removes
-    // points), so the interior-point solve is needed only when the trust
-    // region binds.
-    let gg: f64 = g.iter().map(|x| x * x).sum();
-    let nearest = if rhs >= 0.0 {
-        [0.0; 5]
-    } else {
-        g.map(|x| x * (rhs / gg))
+/// The point of `{ĝ·w ≤ rhs, lo ≤ w ≤ hi}` nearest the origin (`lo ≤ 0 ≤
+/// hi` per coordinate), `None` if there is none.
+///
+/// It is `w_j = clamp(−λ ĝ_j, lo_j, hi_j)` with the multiplier `λ ≥ 0` that
+/// puts it on the plane (or `0` if the origin is feasible): the objective
+/// and the bounds are separable. Start with nothing clamped (the plane's
+/// nearest point, `rhs ĝ / |ĝ|²`), clamp the coordinates that leave their
+/// bounds and solve for `λ` again on the others; `λ` only grows, so a
+/// clamped coordinate stays clamped, and at most five passes are made.
+fn nearest_in_bounds(g: &[f64; 5], rhs: f64, bounds: &Bounds) -> Option<[f64; 5]> {
+    let mut w = [0.0; 5];
+    if rhs >= 0.0 {
+        return Some(w);
+    }
+    let mut clamped = [false; 5];
+    loop {
+        let mut r = rhs;
+        let mut gg = 0.0;
+        for j in 0..5 {
+            if clamped[j] {
+                r -= g[j] * w[j];
+            } else {
+                gg += g[j] * g[j];
+            }
+        }
+        if r >= 0.0 {
+            for j in (0..5).filter(|&j| !clamped[j]) {
+                w[j] = 0.0;
+            }
+            return Some(w);
+        }
+        if gg == 0.0 {
+            return None;
+        }
+        let mut more = false;
+        for j in 0..5 {
+            if clamped[j] {
+                continue;
+            }
+            let [lo, hi] = bounds[j];
+            let x = g[j] * (r / gg);
+            w[j] = x.clamp(lo, hi);
+            if w[j] != x {
+                clamped[j] = true;
+                more = true;
+            }
+        }
+        if !more {
+            return Some(w);
+        }
+    }
+}
+
+/// One conic subproblem: `min ‖w‖ s.t. ĝ·w ≤ rhs, |w − w_k|∞ ≤ box, w in
+/// bounds`: in closed form when the trust box does not bind, else by
+/// clarabel as `min qᵀx s.t. b − A x ∈ K` with `x = [t, w₀..w₄]`.
+fn socp_step(
+    wk: &[f64; 5],
+    g: &[f64; 5],
+    rhs: f64,
+    half_box: f64,
+    bounds: &Bounds,
+) -> Result<[f64; 5], String> {
+    // Without the trust box the program's optimum is the nearest point of
+    // the half-space within the bounds ([`nearest_in_bounds`]; with no
+    // bound binding, `rhs ĝ / |ĝ|²`). Inside the box it is the optimum with
+    // the box too (the box only removes points), so the interior-point
+    // solve is needed only when the trust region binds.
+    let Some(nearest) = nearest_in_bounds(g, rhs, bounds) else {
+        return Err("the boundary is reached here only beyond the body's range of Icm".to_string());
     };
     let in_box = nearest
         .iter()
@@ -394,10 +505,10 @@ fn socp_step(wk: &[f64; 5], g: &[f64; 5], rhs: f64, half_box: f64) -> Result<[f6
         let mut r = [0.0; 6];
         r[j + 1] = 1.0;
         rows.push(r);
-        b.push(half_box + wk[j]);
+        b.push((half_box + wk[j]).min(bounds[j][1]));
         r[j + 1] = -1.0;
         rows.push(r);
-        b.push(half_box - wk[j]);
+        b.push((half_box - wk[j]).min(-bounds[j][0]));
     }
     for j in 0..n {
         let mut r = [0.0; 6];
@@ -464,6 +575,60 @@ mod tests {
         assert_eq!(
             conic_outcome(None, Some(1.0), none()),
             Radius::Failed { reason: none() }
+        );
+    }
+
+    /// The nearest point of `{ĝ·w ≤ rhs}` with `w₁ ≥ −0.5`, worked by hand:
+    /// `ĝ = (0.6, 0.8, 0, 0, 0)`, `rhs = −1`. The plane's nearest point
+    /// `(−0.6, −0.8)` leaves the bound; on it, `w₁ = −0.5` and `0.6 w₀ =
+    /// −1 + 0.4`, so `w = (−1, −0.5)` (along the plane, `‖w‖²` grows with
+    /// `w₁` there: slope `2 (1 + 0.8 w₁) (0.8 / 0.36) + 2 w₁ = 5/3 > 0`).
+    /// Unclamped it is the plane's point; with only the bounded coordinate
+    /// moving the plane is out of reach (`None`). Tolerance: a few ulps.
+    #[test]
+    fn the_nearest_point_within_bounds_clamps_and_resolves() {
+        let free = [[f64::NEG_INFINITY, f64::INFINITY]; 5];
+        let mut bounds = free;
+        bounds[1] = [-0.5, f64::INFINITY];
+        let g = [0.6, 0.8, 0.0, 0.0, 0.0];
+        let close = |a: [f64; 5], b: [f64; 5]| a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-15);
+        let w = nearest_in_bounds(&g, -1.0, &bounds).expect("feasible");
+        assert!(close(w, [-1.0, -0.5, 0.0, 0.0, 0.0]), "{w:?}");
+        let w = nearest_in_bounds(&g, -1.0, &free).expect("feasible");
+        assert!(close(w, [-0.6, -0.8, 0.0, 0.0, 0.0]), "{w:?}");
+        assert_eq!(nearest_in_bounds(&g, 0.5, &bounds), Some([0.0; 5]));
+        let only_u1 = [0.0, 1.0, 0.0, 0.0, 0.0];
+        assert_eq!(nearest_in_bounds(&only_u1, -1.0, &bounds), None);
+    }
+
+    /// A boundary with the kink of the `Icm'` clamp (issue 23, item 13):
+    /// `d(u) = 1 − u₀ − 0.5 min(u₁, 0)`, flat in `u₁ ≥ 0` as the model is
+    /// beyond `Imax`. The nearest point of `d ≤ 0` is `(1, 0, 0, 0, 0)`, on
+    /// the face (`u₁ < 0` only raises `d`). Searched in `u₁ ≤ 0`, the loop
+    /// converges there (to 1e-12, the loop's 1e-8 step test on an exactly
+    /// linear `d`); searched across the face, the central difference at
+    /// `u₁ = 0` sees half the slope, the step lands in the flat side, and
+    /// the next comes back: the old loop's failure.
+    #[test]
+    fn a_design_point_on_a_clamp_face_converges_within_the_bounds() {
+        let d = |u: &[f64; 5]| 1.0 - u[0] - 0.5 * u[1].min(0.0);
+        let free = [[f64::NEG_INFINITY, f64::INFINITY]; 5];
+        let mut bounds = free;
+        bounds[1] = [f64::NEG_INFINITY, 0.0];
+        for start in [[0.0; 5], [0.9, 0.3, 0.0, 0.1, -0.1]] {
+            let u = design_point(&d, start, &bounds).expect("converges");
+            let want = [1.0, 0.0, 0.0, 0.0, 0.0];
+            assert!(
+                u.iter().zip(&want).all(|(x, y)| (x - y).abs() < 1e-12),
+                "from {start:?}: {u:?}"
+            );
+        }
+        let across = design_point(&d, [0.0; 5], &free);
+        assert!(
+            across
+                .as_ref()
+                .is_err_and(|e| e.contains("did not converge")),
+            "{across:?}"
         );
     }
     use crate::plan::{Objective, PlanSettings};

@@ -396,3 +396,138 @@ fn unbounded_and_failed_radii_are_said_in_words() {
         assert!(csv.contains(word) && !csv.contains("inf"), "{csv}");
     }
 }
+
+/// Failed radii (conic or sampled) and targets (with the baseline) of the
+/// plans of `problems` at 400 samples, each failure printed with its
+/// reason; every pair of finite radii also agrees to 0.5 % (the planner's
+/// own restart threshold, docs/model.md §6.5).
+fn failed_radii(problems: &[Problem]) -> (usize, usize) {
+    let (mut failed, mut targets) = (0, 0);
+    for p in problems {
+        let planned = plan(p, &settings(400));
+        for t in planned.targets.iter().chain(&planned.baseline) {
+            targets += 1;
+            for r in [&t.robust_radius, &t.robust_radius_sampled] {
+                if let Radius::Failed { reason } = r {
+                    failed += 1;
+                    eprintln!("{}: {reason} at {t:?}", p.name);
+                }
+            }
+            if let (Some(c), Some(s)) = (t.robust_radius.sigma(), t.robust_radius_sampled.sigma()) {
+                assert!(
+                    (c - s).abs() <= 0.005 * c,
+                    "{}: conic {c} vs sampled {s}",
+                    p.name
+                );
+            }
+        }
+    }
+    (failed, targets)
+}
+
+/// Issue 23, item 13: on random problems the design-point loop failed to
+/// converge for some targets at an end of the inertia range, where the
+/// clamp of `Icm'` puts a kink in the boundary (at `Icm = Imax` the face
+/// `u₁ = 0`: beyond it the perturbed body is the same), and the conic
+/// radius was `Failed`. On the 300 problems of seed 2 (1,500 targets and
+/// baselines) the old code failed 2 radii (one choice, the stick and the
+/// time target: "stopped at 1.439 σ, beyond a sampled ray's first fall at
+/// 1.396 σ"), above the 1 per 1,000 targets this asserts; now none fails.
+#[test]
+fn random_problems_fail_at_most_one_radius_per_thousand_targets() {
+    let (failed, targets) = failed_radii(&random_problems(300, 2));
+    eprintln!("{failed} failed radii in {targets} targets");
+    assert!(targets >= 1_000, "only {targets} targets");
+    assert!(
+        failed * 1_000 <= targets,
+        "{failed} failed radii in {targets} targets"
+    );
+}
+
+/// The same on 20,000 targets: seeds 1–5 of the generator (400 problems
+/// each), as generated and with wider spreads (σ_Icm up to 2 kg m², the
+/// others 0.5–3 times the generator's). The old code failed 14 radii (4 as
+/// generated, 10 wide: "did not converge in 40 steps" or "stopped at … σ,
+/// beyond a sampled ray's first fall"), under this bound but not under the
+/// 1,500-target test's above; now none.
+#[test]
+#[ignore = "about 4 minutes in release on one core: cargo test --release -- --ignored"]
+fn random_problems_fail_at_most_one_radius_per_thousand_targets_many() {
+    let (mut failed, mut targets) = (0, 0);
+    for seed in 1..=5 {
+        for wide in [false, true] {
+            let mut rng = Rng::new(seed ^ 77);
+            let mut problems = random_problems(400, seed);
+            if wide {
+                for p in &mut problems {
+                    let mut f = |lo: f64, hi: f64| lo + (hi - lo) * rng.uniform();
+                    let u = &mut p.uncertainty;
+                    u.touchdown_timing_s *= f(0.5, 3.0);
+                    u.icm_kg_m2 = f(0.0, 2.0);
+                    u.angular_momentum_rel *= f(0.5, 3.0);
+                    u.vx0_m_s *= f(0.5, 3.0);
+                    u.vy0_m_s *= f(0.5, 3.0);
+                }
+            }
+            let (f, t) = failed_radii(&problems);
+            eprintln!("seed {seed}, wide {wide}: {f} failed radii in {t} targets");
+            failed += f;
+            targets += t;
+        }
+    }
+    assert!(
+        failed * 1_000 <= targets,
+        "{failed} failed radii in {targets} targets"
+    );
+}
+
+/// Issue 23, item 13, the case itself: problem 282 of seed 2 of the
+/// generator (a paper single, free `H`, no strategy), whose stick and
+/// time targets touch down at `Imax`. The old loop did not converge from
+/// any start towards the lower boundary, whose design point lies on the
+/// clamp's face `u₁ = 0`, and the conic radius failed ("stopped at 1.439 σ,
+/// beyond a sampled ray's first fall at 1.396 σ"). Now every radius is
+/// finite, each conic radius agrees with its sampled one to 0.5 % (the
+/// restart threshold), and at the stick target it is below that fall (the
+/// fall proves the true radius at most 1.396 σ; the design point found is
+/// at 1.271 σ, on the face).
+#[test]
+fn a_design_point_on_the_inertia_clamp_converges() {
+    let mut p = paper("paper-single");
+    p.name = "issue 23 item 13".to_string();
+    p.gymnast.mass_kg = 58.43424106461721;
+    p.gymnast.toe_m = 0.17921640614431514;
+    p.gymnast.heel_m = 0.04234678243591647;
+    p.dismount.angular_momentum_kg_m2_s = 62.26292641008331;
+    p.dismount.angular_momentum_range_kg_m2_s = Some([57.49880238397588, 67.02705043619075]);
+    p.dismount.vx0_m_s = 1.5179028101538314;
+    p.dismount.vy0_m_s = -6.870672420718971;
+    p.uncertainty = Uncertainty {
+        touchdown_timing_s: 0.0055092780295054634,
+        icm_kg_m2: 0.1632772224852589,
+        angular_momentum_rel: 0.002095998588166484,
+        vx0_m_s: 0.11660675980836387,
+        vy0_m_s: 0.14277131325614462,
+    };
+    let planned = plan(&p, &settings(400));
+    let imax = p.gymnast.inertia_max_kg_m2;
+    let stick = planned
+        .targets
+        .iter()
+        .find(|t| t.optimises == Some(Objective::StickProbability))
+        .expect("a stick target");
+    // At the range's end exactly (the search's bound), where the face is.
+    assert!((stick.icm_kg_m2 - imax).abs() <= 1e-12 * imax, "{stick:?}");
+    for t in planned.targets.iter().chain(&planned.baseline) {
+        let (c, s) = match (&t.robust_radius, &t.robust_radius_sampled) {
+            (Radius::Finite { sigma: c }, Radius::Finite { sigma: s }) => (*c, *s),
+            other => panic!("radius not finite: {other:?} at {t:?}"),
+        };
+        assert!(
+            (c - s).abs() <= 0.005 * c,
+            "conic {c} vs sampled {s} at {t:?}"
+        );
+    }
+    let c = stick.robust_radius.sigma().expect("finite");
+    assert!(c < 1.396, "conic radius {c} beyond the old sampled fall");
+}
