@@ -84,6 +84,18 @@ fn integrate(c: &[f64; LEN], half_width: f64) -> [f64; LEN] {
     b
 }
 
+/// The coefficients of `d/dx Σ c_k T_k(x)` (no halved `c_0` either):
+/// `d_{k−1} = d_{k+1} + 2k c_k`, the constant term halved.
+fn derivative(c: &[f64; LEN]) -> [f64; LEN] {
+    let mut d = [0.0; LEN];
+    for k in (1..LEN).rev() {
+        let above = if k + 1 < LEN { d[k + 1] } else { 0.0 };
+        d[k - 1] = above + 2.0 * k as f64 * c[k];
+    }
+    d[0] *= 0.5;
+    d
+}
+
 /// Clenshaw's recurrence for `Σ c_k T_k(x)`.
 #[inline]
 fn clenshaw(c: &[f64; LEN], x: f64) -> f64 {
@@ -200,6 +212,26 @@ impl<const M: usize> Table<M> {
             .fold(0.0, f64::max)
     }
 
+    /// Value quantity `q` and its first two derivatives in `σ` at `sigma`
+    /// (clamped to `[0, 1]`), from the panel's series differentiated term
+    /// by term.
+    pub(crate) fn with_derivatives(&self, q: usize, sigma: f64) -> [f64; 3] {
+        let s = sigma.clamp(0.0, 1.0);
+        let k = self.panels as f64;
+        let p = ((s * k) as usize).min(self.panels - 1);
+        let x = 2.0 * (s * k - p as f64) - 1.0;
+        let c = &self.coeffs[p][q];
+        let d1 = derivative(c);
+        let d2 = derivative(&d1);
+        // dx/dσ = 2K on a panel of width 1/K.
+        let scale = 2.0 * k;
+        [
+            self.offsets[p][q] + clenshaw(c, x),
+            scale * clenshaw(&d1, x),
+            scale * scale * clenshaw(&d2, x),
+        ]
+    }
+
     /// Panels used.
     pub(crate) fn panels(&self) -> usize {
         self.panels
@@ -225,6 +257,21 @@ mod tests {
             let s = i as f64 / 50.0;
             approx::assert_abs_diff_eq!(t.at(0, s), (5.0 * s).sin() / 5.0, epsilon = 1e-12);
             approx::assert_abs_diff_eq!(t.at(1, s), (5.0 * s).cos(), epsilon = 1e-12);
+        }
+    }
+
+    #[test]
+    fn differentiates_an_analytic_function() {
+        // d/dσ sin(3σ) = 3 cos(3σ), d² = −9 sin(3σ); the series is good to
+        // 1e-14, its derivatives lose about a digit each (×K·N² bounds).
+        let t = Table::build(|s| [(3.0 * s).sin()], [Kind::Value], 1e-14);
+        assert!(t.converged);
+        for i in 0..=40 {
+            let s = i as f64 / 40.0;
+            let [v, d1, d2] = t.with_derivatives(0, s);
+            approx::assert_abs_diff_eq!(v, (3.0 * s).sin(), epsilon = 1e-14);
+            approx::assert_abs_diff_eq!(d1, 3.0 * (3.0 * s).cos(), epsilon = 1e-11);
+            approx::assert_abs_diff_eq!(d2, -9.0 * (3.0 * s).sin(), epsilon = 1e-8);
         }
     }
 

@@ -98,7 +98,7 @@
 pub mod figure;
 pub mod summary;
 
-mod cheb;
+pub(crate) mod cheb;
 mod error;
 mod landing;
 mod window;

@@ -8,10 +8,11 @@
 //! the gymnast's `inertia_min/max` are its ends and `radius_curve` is a
 //! dense table of `(Icm(s_k), r(s_k))` sorted by `Icm`, so `window`, `plan`,
 //! `compare` and `report` use the body through [`super::Gymnast::radius_m`]
-//! unchanged (O(log n), no allocation). Piecewise-linear interpolation in
-//! `Icm` between the nodes differs from the exact body by less than
-//! [`RADIUS_TABLE_ERROR_M`] (tested against exact evaluation at every
-//! midpoint for the built-in and example bodies).
+//! unchanged. Between the nodes `r(Icm)` is the exact body's, from the
+//! line's Chebyshev series ([`super::RadiusLine`], within
+//! [`super::RADIUS_LINE_ERROR_M`], tested on the built-in and example
+//! bodies), so that the landing model and the flight, which lands on the
+//! exact body, agree.
 
 use serde::Serialize;
 
@@ -19,9 +20,6 @@ use crate::body::{Body, Shape, ShapeInertia};
 
 /// Points of the touchdown table in `s` (ends included).
 pub const TABLE_POINTS: usize = 2049;
-
-/// Bound on `|r_table(Icm) − r_exact(Icm)|` (m) the tests check.
-pub const RADIUS_TABLE_ERROR_M: f64 = 1e-7;
 
 /// A named shape of `[body.shapes]`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -101,9 +99,6 @@ pub struct ProblemBody {
     /// The segment model.
     #[serde(skip)]
     pub body: Body,
-    /// `s` at each node of the gymnast's `radius_curve` (same order).
-    #[serde(skip)]
-    pub s_nodes: Vec<f64>,
 }
 
 impl ProblemBody {
@@ -124,48 +119,34 @@ impl ProblemBody {
     }
 
     /// The touchdown shape whose `Icm` is `icm_kg_m2` (clamped to the line's
-    /// range): the table's `s`, refined by secant steps on the exact body
-    /// to `|ΔIcm| < 1e-12 · Icm`. `None` for NaN.
-    pub fn touchdown_shape(&self, curve: &[[f64; 2]], icm_kg_m2: f64) -> Option<TouchdownShape> {
-        if icm_kg_m2.is_nan() || curve.is_empty() || curve.len() != self.s_nodes.len() {
+    /// range) for `gymnast` the problem's (its `radius_curve` and
+    /// [`super::RadiusLine`]): `s` solved on the line's series, so that the
+    /// exact body's `Icm` there is `icm_kg_m2` to rounding. `None` for NaN.
+    pub fn touchdown_shape(
+        &self,
+        gymnast: &super::Gymnast,
+        icm_kg_m2: f64,
+    ) -> Option<TouchdownShape> {
+        let curve = &gymnast.radius_curve;
+        let (first, last) = (curve.first()?, curve.last()?);
+        if icm_kg_m2.is_nan() {
             return None;
         }
-        let n = curve.len();
-        let k = curve.partition_point(|p| p[0] <= icm_kg_m2).clamp(1, n - 1);
-        let (x0, x1) = (curve[k - 1][0], curve[k][0]);
-        let (s0, s1) = (self.s_nodes[k - 1], self.s_nodes[k]);
-        let mut s = if icm_kg_m2 <= curve[0][0] {
-            self.s_nodes[0]
-        } else if icm_kg_m2 >= curve[n - 1][0] {
-            self.s_nodes[n - 1]
-        } else {
-            let t = (icm_kg_m2 - x0) / (x1 - x0);
-            // Secant refinement inside the bracket [s0, s1].
-            let f = |s: f64| self.evaluate_at(s).icm_kg_m2 - icm_kg_m2;
-            let (mut a, mut fa, mut b, mut fb) = (s0, x0 - icm_kg_m2, s1, x1 - icm_kg_m2);
-            let mut s = s0 + t * (s1 - s0);
-            for _ in 0..30 {
-                let fs = f(s);
-                if fs.abs() <= 1e-12 * icm_kg_m2.abs() {
-                    break;
-                }
-                if (fs < 0.0) == (fa < 0.0) {
-                    a = s;
-                    fa = fs;
+        let s = match &gymnast.line {
+            Some(line) => {
+                let nodes = line.s_nodes();
+                if icm_kg_m2 <= first[0] {
+                    *nodes.first()?
+                } else if icm_kg_m2 >= last[0] {
+                    *nodes.last()?
                 } else {
-                    b = s;
-                    fb = fs;
+                    line.locate(curve, icm_kg_m2).0
                 }
-                let next = a - fa * (b - a) / (fb - fa);
-                s = if next.is_finite() && next > a.min(b) && next < a.max(b) {
-                    next
-                } else {
-                    0.5 * (a + b)
-                };
             }
-            s
-        };
-        s = s.clamp(0.0, 1.0);
+            // A one-shape line: its only point.
+            None => 0.0,
+        }
+        .clamp(0.0, 1.0);
         let shape = self.shape_at(s);
         Some(TouchdownShape {
             s,

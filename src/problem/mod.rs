@@ -18,12 +18,12 @@ use crate::balance::BalanceRule;
 
 mod body;
 mod flight;
+mod line;
 mod read;
 
-pub use body::{
-    BodyModel, NamedShape, ProblemBody, TouchdownShape, RADIUS_TABLE_ERROR_M, TABLE_POINTS,
-};
+pub use body::{BodyModel, NamedShape, ProblemBody, TouchdownShape, TABLE_POINTS};
 pub use flight::{FlightUncertainty, LandingShape, ProblemFlight};
+pub use line::{RadiusLine, RADIUS_LINE_ERROR_M};
 
 /// Why a problem file was rejected. Every variant names the file (a path or
 /// a built-in name); values are shown in short form ([`crate::fmt::num`])
@@ -390,13 +390,20 @@ pub struct Gymnast {
     /// Straight, arms up (kg m²).
     pub inertia_max_kg_m2: f64,
     /// `[Icm (kg m²), r (m)]` points, `Icm` strictly increasing; `r(Icm)` is
-    /// piecewise linear between them (Fig. 3).
+    /// piecewise linear between them (Fig. 3). For a segment body, the
+    /// dense table of its touchdown line (exact body values at the nodes).
     pub radius_curve: Vec<[f64; 2]>,
+    /// A segment body's touchdown line ([`RadiusLine`]): `r(Icm)` between
+    /// the nodes is then the exact body's, not the linear interpolant.
+    /// `None` for a `[gymnast]` curve (and a one-shape line).
+    #[serde(skip)]
+    pub line: Option<RadiusLine>,
 }
 
 impl Gymnast {
     /// Ankle-to-CM distance at `Icm` (m): piecewise-linear interpolation of
-    /// `radius_curve`.
+    /// `radius_curve`, or on a segment body's touchdown line the body's own
+    /// `r` ([`RadiusLine`], within [`RADIUS_LINE_ERROR_M`]).
     ///
     /// Total over `f64`, never panics: an `Icm` below the curve's first
     /// point (including −∞) gives the first point's `r`, one above its last
@@ -418,6 +425,9 @@ impl Gymnast {
         }
         if icm_kg_m2 >= last[0] {
             return last[1];
+        }
+        if let Some(line) = &self.line {
+            return line.locate(c, icm_kg_m2).1;
         }
         // first[0] < Icm < last[0], so 1 <= k <= len − 1 on a sorted curve;
         // the clamp keeps an unsorted (unvalidated) curve from indexing out.
@@ -726,7 +736,7 @@ impl Problem {
     pub fn touchdown_shape(&self, icm_kg_m2: f64) -> Option<TouchdownShape> {
         self.body
             .as_ref()?
-            .touchdown_shape(&self.gymnast.radius_curve, icm_kg_m2)
+            .touchdown_shape(&self.gymnast, icm_kg_m2)
     }
 
     /// `ω0 = H / Icm` over the touchdown `Icm` range (the nominal `H`),

@@ -555,6 +555,7 @@ impl Reader<'_> {
             inertia_min_kg_m2: imin,
             inertia_max_kg_m2: imax,
             radius_curve: curve,
+            line: None,
         })
     }
 
@@ -618,6 +619,7 @@ impl Reader<'_> {
             inertia_min_kg_m2: imin,
             inertia_max_kg_m2: imax,
             radius_curve: points.clone(),
+            line: None,
         };
         let foot = toe.max(heel);
         let candidates = points
@@ -993,7 +995,7 @@ impl Reader<'_> {
         strategy: Option<&Table>,
         default_line: Option<&[String; 2]>,
     ) -> Result<(Gymnast, ProblemBody), ProblemError> {
-        use super::body::{BodyModel, NamedShape, TABLE_POINTS};
+        use super::body::{BodyModel, NamedShape};
         use crate::body::{Body, Sex, StadiumSolidFormulas, YeadonMeasurements};
         self.only(t, "body.", BODY_KEYS)?;
         let s = "body";
@@ -1164,7 +1166,7 @@ impl Reader<'_> {
             Some([a, b]) if a.name != b.name => [(*a).clone(), (*b).clone()],
             _ => return Err(self.invalid(key, show(v), &rule)),
         };
-        let mut problem_body = ProblemBody {
+        let problem_body = ProblemBody {
             model,
             mass_kg: body.mass_kg(),
             height_m,
@@ -1172,52 +1174,36 @@ impl Reader<'_> {
             touchdown_names: [a.name.clone(), b.name.clone()],
             touchdown: [a.shape, b.shape],
             body,
-            s_nodes: Vec::new(),
         };
-        // The dense table, checked strictly monotone in Icm.
-        let n = TABLE_POINTS;
-        let mut nodes: Vec<(f64, [f64; 2])> = (0..n)
-            .map(|k| {
-                let s = k as f64 / (n - 1) as f64;
-                let e = problem_body.evaluate_at(s);
-                (s, [e.icm_kg_m2, e.r_m])
-            })
-            .collect();
-        let increasing = nodes[n - 1].1[0] > nodes[0].1[0];
-        if !increasing {
-            nodes.reverse();
-        }
-        if let Some(w) = nodes.windows(2).find(|w| w[1].1[0] <= w[0].1[0]) {
-            return Err(self.invalid(
-                key,
-                show(v),
-                &format!(
-                    "two shapes between which Icm changes strictly monotonically; from `{}` to `{}` it does not (Icm = {} kg m² at s = {} and {} kg m² at s = {}): choose shapes so that Icm only grows (or only shrinks) along the line{hint}",
-                    a.name,
-                    b.name,
-                    num(super::round6(w[0].1[0])),
-                    num(super::round6(w[0].0)),
-                    num(super::round6(w[1].1[0])),
-                    num(super::round6(w[1].0)),
-                ),
-            ));
-        }
         let max_foot = toe_m.max(heel_m);
-        if let Some((s_bad, [icm, r])) = nodes.iter().find(|(_, p)| p[1] <= max_foot) {
-            return Err(self.invalid(
-                key,
-                show(v),
-                &format!(
-                    "shapes whose ankle-to-CM distance r exceeds toe_m and heel_m (max {}) along the line; r = {} m at s = {} (Icm {}){hint}",
-                    num(max_foot),
-                    num(super::round6(*r)),
-                    num(super::round6(*s_bad)),
-                    num(super::round6(*icm))
-                ),
-            ));
-        }
-        problem_body.s_nodes = nodes.iter().map(|(s, _)| *s).collect();
-        let radius_curve: Vec<[f64; 2]> = nodes.iter().map(|(_, p)| *p).collect();
+        let (radius_curve, line) =
+            super::line::tabulate(&problem_body, max_foot).map_err(|d| {
+                use super::line::LineDefect;
+                let why = match d {
+                    LineDefect::NotMonotone([(s0, i0), (s1, i1)]) => format!(
+                        "two shapes between which Icm changes strictly monotonically; from `{}` to `{}` it does not (Icm = {} kg m² at s = {} and {} kg m² at s = {}): choose shapes so that Icm only grows (or only shrinks) along the line{hint}",
+                        a.name,
+                        b.name,
+                        num(super::round6(i0)),
+                        num(super::round6(s0)),
+                        num(super::round6(i1)),
+                        num(super::round6(s1)),
+                    ),
+                    LineDefect::ShortRadius { s, icm_kg_m2, r_m } => format!(
+                        "shapes whose ankle-to-CM distance r exceeds toe_m and heel_m (max {}) along the line; r = {} m at s = {} (Icm {}){hint}",
+                        num(max_foot),
+                        num(super::round6(r_m)),
+                        num(super::round6(s)),
+                        num(super::round6(icm_kg_m2))
+                    ),
+                    LineDefect::Series => format!(
+                        "two shapes between which the body's Icm and r can be tabulated (the series along the line from `{}` to `{}` did not converge){hint}",
+                        a.name, b.name
+                    ),
+                };
+                self.invalid(key, show(v), &why)
+            })?;
+        let n = radius_curve.len();
         let gymnast = Gymnast {
             height_m,
             mass_kg: problem_body.mass_kg,
@@ -1226,6 +1212,7 @@ impl Reader<'_> {
             inertia_min_kg_m2: radius_curve[0][0],
             inertia_max_kg_m2: radius_curve[n - 1][0],
             radius_curve,
+            line: Some(line),
         };
         Ok((gymnast, problem_body))
     }

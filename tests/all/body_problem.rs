@@ -1,10 +1,9 @@
-//! Body problems (issue 8): `[body]` keys, the touchdown line, the r(Icm)
-//! table against exact body evaluation, shapes in every output, pictures and
-//! `landing body`.
+//! Body problems (issue 8): `[body]` keys, the touchdown line (its r(Icm)
+//! against the exact body: `touchdown_line.rs`), shapes in every output,
+//! pictures and `landing body`.
 
 use landing::body::Shape;
 use landing::plan::{self, PlanSettings};
-use landing::problem::RADIUS_TABLE_ERROR_M;
 use landing::Problem;
 
 use crate::common::{landing, stderr_with, stdout_ok};
@@ -37,23 +36,13 @@ fn builtin_and_examples_load_with_bodies() {
     assert!(Problem::load("paper-double").expect("ok").body.is_none());
 }
 
-/// The dense table's piecewise-linear r(Icm) against the exact body at the
-/// midpoint in s of every table interval, where interpolation error is
-/// largest; the bound is `RADIUS_TABLE_ERROR_M` (1e-7 m, documented).
+/// The line's ends are the exact shapes' `Icm` (r(Icm) between them is
+/// checked against the exact body in `touchdown_line.rs`).
 #[test]
-fn radius_table_matches_exact_body() {
+fn radius_table_ends_are_the_exact_shapes() {
     for spec in ["paper-gymnast", DE_LEVA, YEADON] {
         let p = Problem::load(spec).expect("valid");
         let b = p.body.as_ref().expect("body");
-        let mut worst: f64 = 0.0;
-        for w in b.s_nodes.windows(2) {
-            let s = 0.5 * (w[0] + w[1]);
-            let e = b.evaluate_at(s);
-            let err = (p.gymnast.radius_m(e.icm_kg_m2) - e.r_m).abs();
-            worst = worst.max(err);
-        }
-        assert!(worst < RADIUS_TABLE_ERROR_M, "{spec}: {worst:e} m");
-        // And the ends are the exact shapes.
         let lo = b.evaluate_at(0.0);
         let hi = b.evaluate_at(1.0);
         let (imin, imax) = (
@@ -66,7 +55,7 @@ fn radius_table_matches_exact_body() {
 }
 
 /// `touchdown_shape(Icm)` inverts the line: the shape it returns has that
-/// Icm on the exact body to 1e-9 relative (the secant stops at 1e-12).
+/// Icm on the exact body to 1e-9 relative (s is solved on the line's series).
 #[test]
 fn touchdown_shape_inverts_icm() {
     let p = Problem::builtin("paper-gymnast").expect("built in");

@@ -17,4 +17,5 @@ mod problem;
 mod reproduction;
 mod sweep;
 mod techniques;
+mod touchdown_line;
 mod windows;

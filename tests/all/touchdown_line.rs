@@ -1,0 +1,222 @@
+//! The touchdown line of a body problem (issue 23, items 3, 4 and 12): the
+//! landing model's `r(Icm)` is the exact body's, so `evaluate` and `flight`
+//! agree on a touchdown state anywhere on the line; a named landing shape
+//! must lie on the line; a one-shape (rigid) flight needs no line.
+
+use std::path::{Path, PathBuf};
+
+use landing::flight::Arrival;
+use landing::model::Touchdown;
+use landing::problem::RADIUS_LINE_ERROR_M;
+use landing::Problem;
+
+use crate::common::{landing, stdout_ok};
+
+/// Every committed problem with a `[body]` (the built-in `paper-gymnast`
+/// and the example bodies, flights and techniques).
+const BODY_PROBLEMS: [&str; 9] = [
+    "problems/paper-gymnast.toml",
+    "problems/bodies/de-leva-female-160.toml",
+    "problems/bodies/yeadon-gymnast-f160.toml",
+    "problems/flight/bar-double-layout.toml",
+    "problems/flight/beam-back-tuck.toml",
+    "problems/flight/floor-double-back-tuck.toml",
+    "problems/flight/floor-front-tuck.toml",
+    "problems/techniques/floor-double-back-pike.toml",
+    "problems/techniques/floor-double-back-tuck.toml",
+];
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn path_of(rel: &str) -> PathBuf {
+    root().join(rel)
+}
+
+fn text_of(rel: &str) -> String {
+    std::fs::read_to_string(path_of(rel)).expect("committed")
+}
+
+/// `text` with the one line starting `key =` replaced by `line`.
+fn with_line(text: &str, key: &str, line: &str) -> String {
+    let prefix = format!("{key} =");
+    assert_eq!(
+        text.lines().filter(|l| l.starts_with(&prefix)).count(),
+        1,
+        "{key}"
+    );
+    text.lines()
+        .map(|l| if l.starts_with(&prefix) { line } else { l })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// A small deterministic generator (SplitMix64), so the random problems
+/// are the same on every run.
+struct Draws(u64);
+
+impl Draws {
+    /// Uniform in [0, 1).
+    fn unit(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn between(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+}
+
+/// Item 3: the landing model's `r(Icm)` against the exact body, at 20 000
+/// points of `s` on every committed body's touchdown line (every table
+/// interval's midpoint is among them, where linear interpolation erred
+/// most: up to ~1e-8 m) and at the touchdown shape `touchdown_shape`
+/// returns. The bound, 1e-13 m, is `RADIUS_LINE_ERROR_M`; the measured
+/// worst is about 1e-15 m (printed), the rounding of the body's own `r`.
+#[test]
+fn radius_line_matches_the_exact_body() {
+    let points = 20_480;
+    for rel in BODY_PROBLEMS {
+        let p = Problem::from_file(&path_of(rel)).expect(rel);
+        let b = p.body.as_ref().expect("a body");
+        assert!(p.gymnast.line.is_some(), "{rel}: a two-shape line");
+        let (mut worst_r, mut worst_s): (f64, f64) = (0.0, 0.0);
+        for k in 0..points {
+            // Midpoints of 20 480 equal cells: every midpoint of the
+            // 2048 table intervals is one of them.
+            let s = (k as f64 + 0.5) / points as f64;
+            let e = b.evaluate_at(s);
+            worst_r = worst_r.max((p.gymnast.radius_m(e.icm_kg_m2) - e.r_m).abs());
+            let t = p.touchdown_shape(e.icm_kg_m2).expect("a shape");
+            worst_s = worst_s.max((t.s - s).abs());
+        }
+        println!("{rel}: worst |Δr| {worst_r:e} m, |Δs| {worst_s:e}");
+        assert!(worst_r <= RADIUS_LINE_ERROR_M, "{rel}: {worst_r:e} m");
+        // s to 1e-12: Icm changes by at least ~1 kg m² over the line, so
+        // this is Icm to ~1e-12 kg m² (the old secant's stop was 1e-12 Icm).
+        assert!(worst_s <= 1e-12, "{rel}: Δs {worst_s:e}");
+    }
+}
+
+/// Item 3, the defect as reported: floor-double-back-tuck landing at
+/// `landing_s = 0.985` on its pike → layout line. The touchdown state
+/// `flight` prints, fed to `landing evaluate`, gives the flight's margin
+/// to 1e-9 J (was off by 1.3e-8 J, with `r` 3.2e-9 m short: the linear
+/// table). 1e-9 J is the issue's bar; both margins come from the same
+/// equations on the same numbers, so they agree to rounding (~1e-15 J).
+#[test]
+fn evaluate_agrees_with_flight_at_landing_s_0_985() {
+    let text = with_line(
+        &text_of("problems/flight/floor-double-back-tuck.toml"),
+        "landing_shape",
+        "landing_s = 0.985",
+    );
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = dir.path().join("s985.toml");
+    std::fs::write(&file, text).expect("write");
+    let out = stdout_ok(
+        landing()
+            .arg("flight")
+            .arg(&file)
+            .args(["--format", "json"]),
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    let td = &v["touchdown"];
+    let (theta0, omega0) = (
+        td["theta0_rad"].as_f64().expect("θ0"),
+        td["omega0_rad_s"].as_f64().expect("ω0"),
+    );
+    let out = stdout_ok(landing().arg("evaluate").arg(&file).args([
+        "--theta0",
+        &format!("{theta0:?}"),
+        "--omega0",
+        &format!("{omega0:?}"),
+    ]));
+    let e: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    let (m_flight, m_eval) = (
+        v["margin_j"].as_f64().expect("margin"),
+        e["margin_j"].as_f64().expect("margin"),
+    );
+    assert!(
+        (m_eval - m_flight).abs() <= 1e-9,
+        "evaluate {m_eval} J, flight {m_flight} J"
+    );
+    let (r_flight, r_eval) = (
+        td["r_m"].as_f64().expect("r"),
+        e["r_m"].as_f64().expect("r"),
+    );
+    assert!(
+        (r_eval - r_flight).abs() <= 1e-12,
+        "r {r_eval} vs {r_flight}"
+    );
+    assert_eq!(e["balanced"], v["balanced"]);
+}
+
+/// Item 3 on random flight problems: 24 variants of the four flight
+/// examples, each with `landing_s` in [0.6, 1] on its line (nearer the
+/// pike, s = 0, the body over-rotates before touchdown), a nominal
+/// `open_s` moved by up to ±4 ms and `H` by up to ±1 % (seeded, so the
+/// same every run). Each flight's touchdown through the landing model as
+/// `landing evaluate` computes it (`Touchdown::from_omega0`: `Icm = H/ω0`,
+/// `r(Icm)` from the line) gives the flight's own margin to 1e-9 J (the
+/// issue's bar; with the linear table the first bar-double-layout
+/// variant already missed it by 1.9e-7 J). At
+/// least 20 of the 24 must touch down for the test to mean something.
+#[test]
+fn evaluate_agrees_with_flight_on_random_flight_problems() {
+    let examples = [
+        ("problems/flight/bar-double-layout.toml", 0.699, 123.67),
+        ("problems/flight/beam-back-tuck.toml", 0.40, 49.2),
+        ("problems/flight/floor-double-back-tuck.toml", 0.62, 73.3),
+        ("problems/flight/floor-front-tuck.toml", 0.40, -49.9),
+    ];
+    let mut draws = Draws(23);
+    let (mut compared, mut worst): (u32, f64) = (0, 0.0);
+    for k in 0..24 {
+        let (rel, open, h) = examples[k % 4];
+        let s = draws.between(0.6, 1.0);
+        let open_s = open + draws.between(-0.004, 0.004);
+        let h = h * (1.0 + draws.between(-0.01, 0.01));
+        let mut text = with_line(
+            &text_of(rel),
+            "landing_shape",
+            &format!("landing_s = {s:?}"),
+        );
+        text = with_line(&text, "open_s", &format!("open_s = {open_s:?}"));
+        text = with_line(
+            &text,
+            "angular_momentum_kg_m2_s",
+            &format!("angular_momentum_kg_m2_s = {h:?}"),
+        );
+        let p = Problem::from_toml_str(&text, rel).expect("a valid variant");
+        let flight = p.flight_at(None).expect("a flight").expect("valid");
+        let f = p.flight.as_ref().expect("a flight");
+        let fl = flight.fly_and_land_unchecked(&f.takeoff, f.open_s, &p.landing_settings());
+        let Arrival::Touchdown(td) = fl.arrival else {
+            continue;
+        };
+        let m_flight = fl.margin_j();
+        let e =
+            Touchdown::from_omega0(&p, p.model.balance_rule, td.omega0_rad_s).assess(td.theta0_rad);
+        assert_eq!(e.balanced, fl.stuck(), "{rel} s {s}");
+        if m_flight.is_finite() {
+            let d = (e.margin_j - m_flight).abs();
+            assert!(
+                d <= 1e-9,
+                "{rel} s {s}: evaluate {} J, flight {m_flight} J",
+                e.margin_j
+            );
+            worst = worst.max(d);
+        } else {
+            assert_eq!(e.margin_j, m_flight, "{rel} s {s}");
+        }
+        compared += 1;
+    }
+    println!("{compared} touchdowns compared; worst |Δmargin| {worst:e} J");
+    assert!(compared >= 20, "only {compared} of 24 touched down");
+}
