@@ -789,6 +789,12 @@ pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     }
 }
 
+/// The `ω0` of a band: `n` evenly spaced over `[lo, hi]`, or one for a
+/// one-point range (a rigid flight's line has one `Icm`).
+fn band_omegas(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    linspace(lo, hi, if lo == hi { n.min(1) } else { n })
+}
+
 /// The band of landing windows (Fig. 4): one window for each of `n` values of
 /// `ω0` evenly spaced over `[H/Imax, H/Imin]`, ends included, by
 /// continuation (module docs).
@@ -820,7 +826,7 @@ fn band_over(
     n: usize,
     settings: &WindowSettings,
 ) -> Vec<Window> {
-    linspace(lo, hi, n)
+    band_omegas(lo, hi, n)
         .chunks(BAND_CHUNK)
         .flat_map(|chunk| band_chunk(problem, rule, chunk, settings))
         .collect()
@@ -857,7 +863,7 @@ pub fn band_parallel(
 ) -> Vec<Window> {
     use rayon::prelude::*;
     let (lo, hi) = problem.omega0_range();
-    let omegas = linspace(lo, hi, n);
+    let omegas = band_omegas(lo, hi, n);
     let chunks: Vec<Vec<Window>> = omegas
         .par_chunks(BAND_CHUNK)
         .map(|chunk| band_chunk(problem, rule, chunk, settings))

@@ -82,12 +82,21 @@ fn table(d: &BodySummary) -> String {
         d.heel_m,
         d.cm_height_standing_m
     );
-    let _ = writeln!(
-        s,
-        "touchdown line: {} (s = 0) → {} (s = 1)\n",
-        output::printable(&d.touchdown_shapes[0]),
-        output::printable(&d.touchdown_shapes[1])
-    );
+    let [a, b] = &d.touchdown_shapes;
+    let _ = if a == b {
+        writeln!(
+            s,
+            "touchdown line: {} only (one shape: a rigid flight)\n",
+            output::printable(a)
+        )
+    } else {
+        writeln!(
+            s,
+            "touchdown line: {} (s = 0) → {} (s = 1)\n",
+            output::printable(a),
+            output::printable(b)
+        )
+    };
     let _ = writeln!(
         s,
         "{:<20} {:>9} {:>9} {:>9} {:>10} {:>8} {:>12} {:>14}",

@@ -113,6 +113,30 @@ impl ProblemBody {
         )
     }
 
+    /// The point of the touchdown line nearest `shape` in joint space: its
+    /// `s` (in `[0, 1]`) and the largest of the three angle differences
+    /// there (rad). A one-shape line is its only point, `s = 0`.
+    pub fn nearest_on_line(&self, shape: &Shape) -> (f64, f64) {
+        let [a, b] = self.touchdown.map(|x| x.angles_rad());
+        let p = shape.angles_rad();
+        let ab: Vec<f64> = (0..3).map(|i| b[i] - a[i]).collect();
+        let ap: Vec<f64> = (0..3).map(|i| p[i] - a[i]).collect();
+        let len2: f64 = ab.iter().map(|x| x * x).sum();
+        let s = if len2 > 0.0 {
+            (ab.iter().zip(&ap).map(|(x, y)| x * y).sum::<f64>() / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let on = self.shape_at(s).angles_rad();
+        let off = (0..3).map(|i| (on[i] - p[i]).abs()).fold(0.0, f64::max);
+        (s, off)
+    }
+
+    /// Whether the line has one shape (a rigid flight's, issue 23 item 12).
+    pub fn one_shape(&self) -> bool {
+        self.touchdown[0] == self.touchdown[1]
+    }
+
     /// Exact body evaluation at `s`.
     pub fn evaluate_at(&self, s: f64) -> ShapeInertia {
         self.body.evaluate(&self.shape_at(s))

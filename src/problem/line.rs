@@ -180,15 +180,24 @@ pub(crate) enum LineDefect {
 /// The touchdown line of `body` as the gymnast's `radius_curve` (its
 /// [`super::body::TABLE_POINTS`] nodes evenly spaced in `s`, ends
 /// included, sorted by `Icm`) and its [`RadiusLine`], checked: `Icm(s)`
-/// strictly monotone at the nodes and `r(s)` beyond `max_foot_m`.
+/// strictly monotone at the nodes and `r(s)` beyond `max_foot_m`. A
+/// one-shape line (a rigid flight's) is one node and no `RadiusLine`.
 pub(crate) fn tabulate(
     body: &super::ProblemBody,
     max_foot_m: f64,
-) -> Result<(Vec<[f64; 2]>, RadiusLine), LineDefect> {
-    let n = super::body::TABLE_POINTS;
+) -> Result<(Vec<[f64; 2]>, Option<RadiusLine>), LineDefect> {
+    let n = if body.one_shape() {
+        1
+    } else {
+        super::body::TABLE_POINTS
+    };
     let mut nodes: Vec<(f64, [f64; 2])> = (0..n)
         .map(|k| {
-            let s = k as f64 / (n - 1) as f64;
+            let s = if n == 1 {
+                0.0
+            } else {
+                k as f64 / (n - 1) as f64
+            };
             let e = body.evaluate_at(s);
             (s, [e.icm_kg_m2, e.r_m])
         })
@@ -209,6 +218,10 @@ pub(crate) fn tabulate(
             r_m: *r,
         });
     }
+    let curve = nodes.iter().map(|(_, p)| *p).collect();
+    if n == 1 {
+        return Ok((curve, None));
+    }
     let s_nodes = nodes.iter().map(|(s, _)| *s).collect();
     let line = RadiusLine::new(
         |s| {
@@ -218,5 +231,5 @@ pub(crate) fn tabulate(
         s_nodes,
     )
     .ok_or(LineDefect::Series)?;
-    Ok((nodes.into_iter().map(|(_, p)| p).collect(), line))
+    Ok((curve, Some(line)))
 }

@@ -19,11 +19,13 @@ use crate::balance::BalanceRule;
 mod body;
 mod flight;
 mod line;
+mod on_line;
 mod read;
 
 pub use body::{BodyModel, NamedShape, ProblemBody, TouchdownShape, TABLE_POINTS};
 pub use flight::{FlightUncertainty, LandingShape, ProblemFlight};
 pub use line::{RadiusLine, RADIUS_LINE_ERROR_M};
+pub use on_line::ON_LINE_RAD;
 
 /// Why a problem file was rejected. Every variant names the file (a path or
 /// a built-in name); values are shown in short form ([`crate::fmt::num`])

@@ -1162,8 +1162,12 @@ impl Reader<'_> {
                 .collect(),
             _ => None,
         };
+        // A flight whose flight shape is its landing shape (a rigid flight)
+        // has a one-shape line by default; a given line needs two shapes.
         let [a, b] = match pick.as_deref() {
-            Some([a, b]) if a.name != b.name => [(*a).clone(), (*b).clone()],
+            Some([a, b]) if a.name != b.name || key != "strategy.touchdown_shapes" => {
+                [(*a).clone(), (*b).clone()]
+            }
             _ => return Err(self.invalid(key, show(v), &rule)),
         };
         let problem_body = ProblemBody {
@@ -1212,7 +1216,7 @@ impl Reader<'_> {
             inertia_min_kg_m2: radius_curve[0][0],
             inertia_max_kg_m2: radius_curve[n - 1][0],
             radius_curve,
-            line: Some(line),
+            line,
         };
         Ok((gymnast, problem_body))
     }
@@ -1551,6 +1555,15 @@ impl Reader<'_> {
                 LandingShape::Line { s, s_range }
             }
         };
+        if let LandingShape::Named(name) = &landing {
+            if let Some(rule) = super::on_line::off_line_rule(body, name) {
+                return Err(self.invalid(
+                    "technique.landing_shape",
+                    show(&technique["landing_shape"]),
+                    &rule,
+                ));
+            }
+        }
         let landing_shapes: Vec<crate::body::Shape> = match &landing {
             LandingShape::Named(n) => body
                 .shapes

@@ -220,3 +220,198 @@ fn evaluate_agrees_with_flight_on_random_flight_problems() {
     println!("{compared} touchdowns compared; worst |Δmargin| {worst:e} J");
     assert!(compared >= 20, "only {compared} of 24 touched down");
 }
+
+/// A flight example rewritten by `edits` (`(key, line)`: the one line
+/// starting `key =` replaced), written to `dir` as `name`.
+fn variant(dir: &Path, rel: &str, name: &str, edits: &[(&str, &str)]) -> PathBuf {
+    let mut text = text_of(rel);
+    for (key, line) in edits {
+        text = with_line(&text, key, line);
+    }
+    let file = dir.join(name);
+    std::fs::write(&file, text).expect("write");
+    file
+}
+
+/// Item 4: `technique.landing_shape = "arms_up"` with the line
+/// `strategy.touchdown_shapes = ["pike", "layout"]` (which arms_up, at
+/// shoulder flexion 3.1 rad, is far off) is refused by every command that
+/// reads the problem: exit 2, one line naming the file, both keys and the
+/// shape, at most 300 characters. It used to load: the flight landed at
+/// Icm 13.67 kg m² while `evaluate` refused that ω0 and `window` searched
+/// the pike → layout line.
+#[test]
+fn a_landing_shape_off_the_touchdown_line_is_refused() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = variant(
+        dir.path(),
+        "problems/flight/floor-double-back-tuck.toml",
+        "arms.toml",
+        &[("landing_shape", "landing_shape = \"arms_up\"")],
+    );
+    let shown = file.display().to_string();
+    for args in [
+        vec!["flight"],
+        vec!["window"],
+        vec!["plan", "--samples", "100"],
+        vec!["evaluate", "--theta0", "0", "--omega0", "8"],
+    ] {
+        let err = crate::common::stderr_with(landing().args(&args).arg(&file), 2);
+        let line = err.trim_end();
+        assert!(!line.contains('\n'), "{args:?}: one line: {err}");
+        assert!(
+            line.chars().count() <= 300,
+            "{args:?}: {} chars: {err}",
+            line.chars().count()
+        );
+        for want in [
+            shown.as_str(),
+            "`technique.landing_shape`",
+            "\"arms_up\"",
+            "strategy.touchdown_shapes (pike → layout)",
+            "technique.landing_s",
+        ] {
+            assert!(line.contains(want), "{args:?}: no {want:?} in {err}");
+        }
+    }
+}
+
+/// Item 4, the other side: a named landing shape on the line loads, at an
+/// end (every example) or between the ends. `half` is pike → layout's
+/// midpoint, its hip angle typed to ten decimals of 1.6 / 2 + 1e-11 (inside
+/// `ON_LINE_RAD`); the flight lands at the line's Icm there, within the
+/// line's range, and `evaluate` gives its margin to 1e-9 J.
+#[test]
+fn a_landing_shape_on_the_touchdown_line_loads() {
+    let mut text = text_of("problems/flight/floor-double-back-tuck.toml");
+    text = with_line(&text, "landing_shape", "landing_shape = \"half\"");
+    text = text.replace(
+        "[body.shapes]\n",
+        "[body.shapes]\nhalf = { hip_flexion_rad = 0.80000000001, knee_flexion_rad = 0.0, shoulder_flexion_rad = 0.0 }\n",
+    );
+    let p = Problem::from_toml_str(&text, "half.toml").expect("on the line: loads");
+    let b = p.body.as_ref().expect("a body");
+    let flight = p.flight_at(None).expect("a flight").expect("valid");
+    let f = p.flight.as_ref().expect("a flight");
+    let fl = flight.fly_and_land_unchecked(&f.takeoff, f.open_s, &p.landing_settings());
+    let Arrival::Touchdown(td) = fl.arrival else {
+        panic!("lands: {:?}", fl.verdict)
+    };
+    let at_half = b.evaluate_at(0.5).icm_kg_m2;
+    approx::assert_relative_eq!(td.icm_kg_m2, at_half, max_relative = 1e-9);
+    let (lo, hi) = (p.gymnast.inertia_min_kg_m2, p.gymnast.inertia_max_kg_m2);
+    assert!(lo < td.icm_kg_m2 && td.icm_kg_m2 < hi);
+    let e = Touchdown::from_omega0(&p, p.model.balance_rule, td.omega0_rad_s).assess(td.theta0_rad);
+    assert!(
+        (e.margin_j - fl.margin_j()).abs() <= 1e-9,
+        "{} vs {}",
+        e.margin_j,
+        fl.margin_j()
+    );
+}
+
+/// Item 12: a rigid flight (bar-double-layout with `flight_shape =
+/// "arms_up"`, its take-off and landing shape, and no
+/// `strategy.touchdown_shapes`) used to be refused ("expected two
+/// different names"). It loads with a one-shape line: Icm range the one
+/// shape's, so `window` gives the one window at ω0 = H / Icm (one CSV
+/// row, s = 0, the shape's angles), `evaluate` accepts exactly the
+/// flight's ω0 and gives the flight's margin (1e-9 J) and refuses another
+/// ω0 (exit 2), `plan` and `body` run. A line that is asked for
+/// (`touchdown_shapes = ["arms_up", "arms_up"]`) still needs two names.
+#[test]
+fn a_rigid_flight_loads_and_flies_on_a_one_shape_line() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let rel = "problems/flight/bar-double-layout.toml";
+    let rigid = [
+        ("flight_shape", "flight_shape = \"arms_up\""),
+        ("touchdown_shapes", ""),
+    ];
+    let file = variant(dir.path(), rel, "rigid.toml", &rigid);
+    let p = Problem::from_file(&file).expect("a rigid flight loads");
+    let b = p.body.as_ref().expect("a body");
+    assert!(b.one_shape() && p.gymnast.line.is_none());
+    let arms_up = b.body.evaluate(
+        &b.shapes
+            .iter()
+            .find(|s| s.name == "arms_up")
+            .expect("shape")
+            .shape,
+    );
+    assert_eq!(p.gymnast.inertia_min_kg_m2, arms_up.icm_kg_m2);
+    assert_eq!(p.gymnast.inertia_max_kg_m2, arms_up.icm_kg_m2);
+    assert_eq!(p.gymnast.radius_m(arms_up.icm_kg_m2), arms_up.r_m);
+
+    // flight: a touchdown in arms_up (it under-rotates: a result, exit 0).
+    let out = stdout_ok(
+        landing()
+            .arg("flight")
+            .arg(&file)
+            .args(["--format", "json"]),
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    let td = &v["touchdown"];
+    let icm = td["icm_kg_m2"].as_f64().expect("a touchdown");
+    approx::assert_relative_eq!(icm, arms_up.icm_kg_m2, max_relative = 1e-14);
+    let (theta0, omega0) = (
+        td["theta0_rad"].as_f64().expect("θ0"),
+        td["omega0_rad_s"].as_f64().expect("ω0"),
+    );
+
+    // window: one row, at that ω0, with the shape.
+    let out = stdout_ok(landing().arg("window").arg(&file).args(["--format", "csv"]));
+    let text = String::from_utf8(out).expect("utf-8");
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    assert_eq!(rows.len(), 1, "{text}");
+    let cells: Vec<&str> = rows[0].split(',').collect();
+    let w0: f64 = cells[0].parse().expect("ω0");
+    approx::assert_relative_eq!(w0, omega0, max_relative = 1e-14);
+    assert_eq!(&cells[cells.len() - 4..], ["0", "0", "0", "3.1"], "{text}");
+
+    // evaluate: the flight's state gives the flight's margin.
+    let out = stdout_ok(landing().arg("evaluate").arg(&file).args([
+        "--theta0",
+        &format!("{theta0:?}"),
+        "--omega0",
+        &format!("{omega0:?}"),
+    ]));
+    let e: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    let (m_eval, m_flight) = (
+        e["margin_j"].as_f64().expect("margin"),
+        v["margin_j"].as_f64().expect("margin"),
+    );
+    assert!((m_eval - m_flight).abs() <= 1e-9, "{m_eval} vs {m_flight}");
+    let err = crate::common::stderr_with(
+        landing()
+            .arg("evaluate")
+            .arg(&file)
+            .args(["--theta0", "0", "--omega0", "8"]),
+        2,
+    );
+    assert!(err.contains("--omega0"), "{err}");
+
+    // plan and body run.
+    stdout_ok(landing().arg("plan").arg(&file).args(["--samples", "200"]));
+    let out = stdout_ok(landing().arg("body").arg(&file));
+    let text = String::from_utf8(out).expect("utf-8");
+    assert!(text.contains("touchdown line: arms_up only"), "{text}");
+
+    // An explicit one-shape line is still refused.
+    let same = variant(
+        dir.path(),
+        rel,
+        "same.toml",
+        &[
+            rigid[0],
+            (
+                "touchdown_shapes",
+                "touchdown_shapes = [\"arms_up\", \"arms_up\"]",
+            ),
+        ],
+    );
+    let err = crate::common::stderr_with(landing().arg("window").arg(&same), 2);
+    assert!(
+        err.contains("`strategy.touchdown_shapes`") && err.contains("two different names"),
+        "{err}"
+    );
+}
