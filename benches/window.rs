@@ -1,4 +1,6 @@
-//! The 1000-ω0 landing band of `paper-double` (README.md, "Speed").
+//! The 1000-ω0 landing band of `paper-double` (README.md, "Speed"), and of
+//! `paper-gymnast`, whose r(Icm) is its body's touchdown line (issue 23,
+//! item 3), beside the same band on that line's linearly interpolated table.
 use criterion::{criterion_group, criterion_main, Criterion};
 use landing::model::Touchdown;
 use landing::window::{band, WindowSettings};
@@ -23,6 +25,19 @@ fn bench(c: &mut Criterion) {
     for rule in [BalanceRule::Capture, BalanceRule::Paper] {
         group.bench_function(format!("paper-double/1000/{}", rule.as_str()), |b| {
             b.iter(|| band(black_box(&problem), rule, 1000, &settings))
+        });
+    }
+    // A body problem: r(Icm) from the touchdown line (src/problem/line.rs),
+    // and from its nodes interpolated linearly (the table before issue 23).
+    let gymnast = Problem::builtin("paper-gymnast").expect("built in");
+    let mut linear = gymnast.clone();
+    linear.gymnast.line = None;
+    for (name, p) in [
+        ("paper-gymnast", &gymnast),
+        ("paper-gymnast-linear-table", &linear),
+    ] {
+        group.bench_function(format!("{name}/1000/capture"), |b| {
+            b.iter(|| band(black_box(p), BalanceRule::Capture, 1000, &settings))
         });
     }
     group.finish();
