@@ -8,11 +8,12 @@
 //! the gymnast's `inertia_min/max` are its ends and `radius_curve` is a
 //! dense table of `(Icm(s_k), r(s_k))` sorted by `Icm`, so `window`, `plan`,
 //! `compare` and `report` use the body through [`super::Gymnast::radius_m`]
-//! unchanged. Between the nodes `r(Icm)` is the exact body's, from the
-//! line's Chebyshev series ([`super::RadiusLine`], within
-//! [`super::RADIUS_LINE_ERROR_M`], tested on the built-in and example
-//! bodies), so that the landing model and the flight, which lands on the
-//! exact body, agree.
+//! unchanged. Between the nodes `r(Icm)` is the exact body's: the nodes
+//! also hold the derivatives in `s`, and [`super::RadiusLine`] interpolates
+//! in `s` and solves for `s(Icm)` (within [`super::RADIUS_LINE_ERROR_M`],
+//! tested on the built-in and example bodies), so that the landing model
+//! and the flight, which lands on the exact body, agree. A rigid flight's
+//! default line is one shape: one node, `Imin = Imax`.
 
 use serde::Serialize;
 
@@ -119,11 +120,12 @@ impl ProblemBody {
     pub fn nearest_on_line(&self, shape: &Shape) -> (f64, f64) {
         let [a, b] = self.touchdown.map(|x| x.angles_rad());
         let p = shape.angles_rad();
-        let ab: Vec<f64> = (0..3).map(|i| b[i] - a[i]).collect();
-        let ap: Vec<f64> = (0..3).map(|i| p[i] - a[i]).collect();
+        let ab: [f64; 3] = std::array::from_fn(|i| b[i] - a[i]);
+        let ap: [f64; 3] = std::array::from_fn(|i| p[i] - a[i]);
         let len2: f64 = ab.iter().map(|x| x * x).sum();
+        let along: f64 = ab.iter().zip(&ap).map(|(x, y)| x * y).sum();
         let s = if len2 > 0.0 {
-            (ab.iter().zip(&ap).map(|(x, y)| x * y).sum::<f64>() / len2).clamp(0.0, 1.0)
+            (along / len2).clamp(0.0, 1.0)
         } else {
             0.0
         };
@@ -144,8 +146,9 @@ impl ProblemBody {
 
     /// The touchdown shape whose `Icm` is `icm_kg_m2` (clamped to the line's
     /// range) for `gymnast` the problem's (its `radius_curve` and
-    /// [`super::RadiusLine`]): `s` solved on the line's series, so that the
-    /// exact body's `Icm` there is `icm_kg_m2` to rounding. `None` for NaN.
+    /// [`super::RadiusLine`]): `s` solved on the line's interpolant, so that
+    /// the exact body's `Icm` there is `icm_kg_m2` to rounding (s = 0 on a
+    /// one-shape line). `None` for NaN.
     pub fn touchdown_shape(
         &self,
         gymnast: &super::Gymnast,

@@ -1559,7 +1559,9 @@ impl Reader<'_> {
             if let Some(rule) = super::on_line::off_line_rule(body, name) {
                 return Err(self.invalid(
                     "technique.landing_shape",
-                    show(&technique["landing_shape"]),
+                    technique
+                        .get("landing_shape")
+                        .map_or_else(String::new, show),
                     &rule,
                 ));
             }
