@@ -4,14 +4,13 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use anyhow::anyhow;
 use landing::body::summary::{self, BodySummary};
 use landing::body::{figure, Shape};
 use landing::files::sweep_for;
 use landing::output;
 
 use super::failure::{usage, Failure};
-use super::flags::{load, Format};
+use super::flags::{load, TextFormat};
 use super::io::{file_flag, input_files, to_stdout, write_file_named};
 
 /// `landing body` flags.
@@ -20,11 +19,9 @@ pub struct Args {
     /// Problem file or built-in name with a [body] section.
     #[arg(default_value = "paper-gymnast")]
     problem: String,
-    /// Output format: table (default) or json.
-    // The shared `Format` also has csv, refused with a hint below: the
-    // help lists only the two this command writes.
-    #[arg(long, value_enum, hide_possible_values = true)]
-    format: Option<Format>,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    format: TextFormat,
     /// Also write the stick figures of every shape (SVG) to this file.
     #[arg(long)]
     svg: Option<PathBuf>,
@@ -36,20 +33,11 @@ pub fn run(a: Args) -> Result<(), Failure> {
     // The document is the library's (`landing::body::summary`, also the
     // Python package's `Problem.body()`); this command only formats it.
     let doc = summary::summary(&problem).map_err(usage)?;
-    let format = match a.format {
-        None | Some(Format::Table) => Format::Table,
-        Some(Format::Json) => Format::Json,
-        Some(Format::Csv) => {
-            return Err(usage(anyhow!(
-                "flag --format = csv: expected table or json for body"
-            )))
-        }
-    };
     // The table or JSON goes to standard output: `--svg -` is refused.
     let svg_file = file_flag("--svg", a.svg.as_deref(), &input_files(&problem))?;
-    let text = match format {
-        Format::Json => output::json(&doc),
-        _ => table(&doc),
+    let text = match a.format {
+        TextFormat::Json => output::json(&doc),
+        TextFormat::Table => table(&doc),
     };
     // `summary` succeeded, so the problem has a body.
     if let (Some(path), Some(pb)) = (svg_file, &problem.body) {
@@ -65,17 +53,34 @@ pub fn run(a: Args) -> Result<(), Failure> {
     to_stdout(&text)
 }
 
+/// Where a Yeadon body's mass comes from, for the table: the file's
+/// `totalmass`, or Dempster's densities (and why, when the file has a
+/// `totalmass` that is not positive).
+fn mass_source(d: &BodySummary) -> String {
+    match (d.mass_from.as_deref(), d.totalmass_kg) {
+        (Some("totalmass"), _) => " (the file's totalmass)".to_string(),
+        (Some(_), Some(m)) => format!(
+            " (Dempster's densities: the file's totalmass {} is not positive, read as not weighed, as the \
+             yeadon package reads it)",
+            landing::fmt::num(m)
+        ),
+        (Some(_), None) => " (Dempster's densities: the file has no totalmass)".to_string(),
+        (None, _) => String::new(),
+    }
+}
+
 fn table(d: &BodySummary) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "{}", output::printable(&d.problem));
     let _ = writeln!(
         s,
-        "model {}{}; mass {:.3} kg{}; foot: toe {:.4} m, heel {:.4} m; standing CM height {:.4} m",
+        "model {}{}; mass {:.3} kg{}{}; foot: toe {:.4} m, heel {:.4} m; standing CM height {:.4} m",
         d.model,
         d.formulas
             .as_ref()
             .map_or(String::new(), |f| format!(" ({f} formulas)")),
         d.mass_kg,
+        mass_source(d),
         d.height_m
             .map_or(String::new(), |h| format!(", height {h} m")),
         d.toe_m,

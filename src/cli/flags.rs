@@ -4,24 +4,25 @@
 use anyhow::anyhow;
 use clap::{Args, ValueEnum};
 
-use landing::fmt::num;
+use landing::fmt::echo;
 use landing::plan::{Objective, PlanSettings};
 use landing::{BalanceRule, Problem};
 
 use super::failure::{usage, Failure};
 
 /// A number flag's value parser: a finite number, the text echoed as typed
-/// when it is not (`1e400` reads as ∞; `nan`, `inf`).
+/// (capped, [`echo`]) when it is not (`1e400` reads as ∞; `nan`, `inf`).
 pub fn finite(text: &str) -> Result<f64, String> {
     let x: f64 = text
         .trim()
         .parse()
-        .map_err(|_| format!("expected a number, found `{text}`"))?;
+        .map_err(|_| format!("expected a number, found `{}`", echo(text)))?;
     if x.is_finite() {
         Ok(x)
     } else {
         Err(format!(
-            "expected a finite number, found `{text}` (reads as {x})"
+            "expected a finite number, found `{}` (reads as {x})",
+            echo(text)
         ))
     }
 }
@@ -117,6 +118,17 @@ pub enum Format {
     Json,
 }
 
+/// `--format` of a command that writes no CSV to standard output (`body`,
+/// `flight`): its help and its refusal list only what it accepts.
+#[derive(Debug, Clone, Copy, ValueEnum, PartialEq, Default)]
+pub enum TextFormat {
+    /// Aligned columns for people.
+    #[default]
+    Table,
+    /// JSON.
+    Json,
+}
+
 /// A problem file or built-in name; bad input is exit 2.
 pub fn load(spec: &str) -> Result<Problem, Failure> {
     Problem::load(spec).map_err(usage)
@@ -128,27 +140,10 @@ pub fn rule_of(problem: &Problem, rule: Option<Rule>) -> BalanceRule {
         .unwrap_or(problem.model.balance_rule)
 }
 
-/// `ω0` must be reachable with `Icm` in `[Imin, Imax]` (paper, "Methods").
+/// `ω0` must be reachable with `Icm` in `[Imin, Imax]` (paper, "Methods";
+/// [`Problem::check_omega0`]).
 pub fn check_omega0(problem: &Problem, omega0: f64) -> Result<f64, Failure> {
-    let (lo, hi) = problem.omega0_range();
-    // Accept the range ends as printed to 12 significant figures (both
-    // ends are negative for a forward somersault).
-    let slack = 1e-12 * lo.abs().max(hi.abs());
-    if !omega0.is_finite() || omega0 < lo - slack || omega0 > hi + slack {
-        // The range's ends in order: H/Imax is the lower for H > 0, the
-        // upper for a forward somersault's H < 0.
-        let ends = if problem.dismount.angular_momentum_kg_m2_s < 0.0 {
-            "[H/Imin, H/Imax]"
-        } else {
-            "[H/Imax, H/Imin]"
-        };
-        return Err(usage(anyhow!(
-            "{}: flag --omega0 = {}: expected a value in {ends} = [{}, {}] rad/s",
-            problem.source,
-            num(omega0),
-            num(lo),
-            num(hi)
-        )));
-    }
-    Ok(omega0.clamp(lo, hi))
+    problem
+        .check_omega0(omega0, "flag --omega0")
+        .map_err(|e| usage(anyhow!(e)))
 }

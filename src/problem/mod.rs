@@ -17,12 +17,15 @@ use thiserror::Error;
 use crate::balance::BalanceRule;
 
 mod body;
+mod bounds;
+mod checks;
 mod flight;
 mod line;
 mod on_line;
 mod read;
 
 pub use body::{BodyModel, NamedShape, ProblemBody, TouchdownShape, TABLE_POINTS};
+pub use checks::ArgumentError;
 pub use flight::{FlightUncertainty, LandingShape, ProblemFlight};
 pub use line::{RadiusLine, RADIUS_LINE_ERROR_M};
 pub use on_line::ON_LINE_RAD;
@@ -611,7 +614,9 @@ pub fn read_text(path: &Path) -> Result<String, ProblemError> {
 /// refusal of a non-regular file, e.g. "a Yeadon measurement file").
 pub(crate) fn read_text_of(path: &Path, expected: &'static str) -> Result<String, ProblemError> {
     use std::io::Read;
-    let file = path.display().to_string();
+    // The path may come from a problem's text (a Yeadon body's
+    // `measurements`): echoed capped.
+    let file = crate::fmt::echo(&path.display().to_string());
     let read_err = |e: std::io::Error| ProblemError::Read {
         file: file.clone(),
         reason: e.to_string(),
