@@ -534,6 +534,7 @@ impl Reader<'_> {
             inertia_min_kg_m2: imin,
             inertia_max_kg_m2: imax,
             radius_curve: curve,
+            line: None,
         })
     }
 
@@ -597,6 +598,7 @@ impl Reader<'_> {
             inertia_min_kg_m2: imin,
             inertia_max_kg_m2: imax,
             radius_curve: points.clone(),
+            line: None,
         };
         let foot = toe.max(heel);
         let candidates = points
@@ -972,7 +974,8 @@ impl Reader<'_> {
         strategy: Option<&Table>,
         default_line: Option<&[String; 2]>,
     ) -> Result<(Gymnast, ProblemBody), ProblemError> {
-        use super::body::{BodyModel, NamedShape, TABLE_POINTS};
+        use super::body::{BodyModel, NamedShape};
+        use super::line::LineDefect;
         use crate::body::{Body, Sex, StadiumSolidFormulas, YeadonMeasurements};
         self.only(t, "body.", BODY_KEYS)?;
         let s = "body";
@@ -1155,15 +1158,17 @@ impl Reader<'_> {
                 .collect(),
             _ => None,
         };
+        // A flight whose flight shape is its landing shape (a rigid flight)
+        // has a one-shape line by default; a given line needs two shapes.
         let [a, b] = match pick.as_deref() {
-            Some([a, b]) if a.name != b.name => [(*a).clone(), (*b).clone()],
+            Some([a, b]) if a.name != b.name || derived => [(*a).clone(), (*b).clone()],
             _ if derived => {
                 let names = default_line.map_or(["", ""], |[a, b]| [a.as_str(), b.as_str()]);
-                return Err(refuse(&rule, names, "is one shape"));
+                return Err(refuse(&rule, names, "names a shape not in [body.shapes]"));
             }
             _ => return Err(self.invalid(key, show(v), &rule)),
         };
-        let mut problem_body = ProblemBody {
+        let problem_body = ProblemBody {
             model,
             mass_kg: body.mass_kg(),
             height_m,
@@ -1171,52 +1176,41 @@ impl Reader<'_> {
             touchdown_names: [a.name.clone(), b.name.clone()],
             touchdown: [a.shape, b.shape],
             body,
-            s_nodes: Vec::new(),
         };
-        // The dense table, checked strictly monotone in Icm.
-        let n = TABLE_POINTS;
-        let mut nodes: Vec<(f64, [f64; 2])> = (0..n)
-            .map(|k| {
-                let s = k as f64 / (n - 1) as f64;
-                let e = problem_body.evaluate_at(s);
-                (s, [e.icm_kg_m2, e.r_m])
-            })
-            .collect();
-        let increasing = nodes[n - 1].1[0] > nodes[0].1[0];
-        if !increasing {
-            nodes.reverse();
-        }
-        if let Some(w) = nodes.windows(2).find(|w| w[1].1[0] <= w[0].1[0]) {
-            return Err(refuse(
-                "two shapes with Icm strictly monotone between them",
-                [&a.name, &b.name],
-                &format!(
-                    "is not (Icm {} kg m² at s = {}, {} at s = {})",
-                    num(super::round6(w[0].1[0])),
-                    num(super::round6(w[0].0)),
-                    num(super::round6(w[1].1[0])),
-                    num(super::round6(w[1].0)),
-                ),
-            ));
-        }
         let max_foot = toe_m.max(heel_m);
-        if let Some((s_bad, [icm, r])) = nodes.iter().find(|(_, p)| p[1] <= max_foot) {
-            return Err(refuse(
-                &format!(
-                    "shapes whose ankle-to-CM distance r exceeds toe_m and heel_m (max {}) along the line",
-                    num(max_foot)
+        let (radius_curve, line) =
+            super::line::tabulate(&problem_body, max_foot).map_err(|d| match d {
+                LineDefect::NotMonotone([(s0, i0), (s1, i1)]) => refuse(
+                    "two shapes with Icm strictly monotone between them",
+                    [&a.name, &b.name],
+                    &format!(
+                        "is not (Icm {} kg m² at s = {}, {} at s = {})",
+                        num(super::round6(i0)),
+                        num(super::round6(s0)),
+                        num(super::round6(i1)),
+                        num(super::round6(s1)),
+                    ),
                 ),
-                [&a.name, &b.name],
-                &format!(
-                    "has r = {} m at s = {} (Icm {})",
-                    num(super::round6(*r)),
-                    num(super::round6(*s_bad)),
-                    num(super::round6(*icm))
+                LineDefect::ShortRadius { s, icm_kg_m2, r_m } => refuse(
+                    &format!(
+                        "shapes whose ankle-to-CM distance r exceeds toe_m and heel_m (max {}) along the line",
+                        num(max_foot)
+                    ),
+                    [&a.name, &b.name],
+                    &format!(
+                        "has r = {} m at s = {} (Icm {})",
+                        num(super::round6(r_m)),
+                        num(super::round6(s)),
+                        num(super::round6(icm_kg_m2))
+                    ),
                 ),
-            ));
-        }
-        problem_body.s_nodes = nodes.iter().map(|(s, _)| *s).collect();
-        let radius_curve: Vec<[f64; 2]> = nodes.iter().map(|(_, p)| *p).collect();
+                LineDefect::Series => refuse(
+                    "two shapes between which the body's Icm and r can be tabulated",
+                    [&a.name, &b.name],
+                    "did not converge",
+                ),
+            })?;
+        let n = radius_curve.len();
         let gymnast = Gymnast {
             height_m,
             mass_kg: problem_body.mass_kg,
@@ -1225,6 +1219,7 @@ impl Reader<'_> {
             inertia_min_kg_m2: radius_curve[0][0],
             inertia_max_kg_m2: radius_curve[n - 1][0],
             radius_curve,
+            line,
         };
         Ok((gymnast, problem_body))
     }
@@ -1559,6 +1554,17 @@ impl Reader<'_> {
                 LandingShape::Line { s, s_range }
             }
         };
+        if let LandingShape::Named(name) = &landing {
+            if let Some(rule) = super::on_line::off_line_rule(body, name) {
+                return Err(self.invalid(
+                    "technique.landing_shape",
+                    technique
+                        .get("landing_shape")
+                        .map_or_else(String::new, show),
+                    &rule,
+                ));
+            }
+        }
         let landing_shapes: Vec<crate::body::Shape> = match &landing {
             LandingShape::Named(n) => body
                 .shapes

@@ -21,5 +21,6 @@ mod report_flight;
 mod reproduction;
 mod sweep;
 mod techniques;
+mod touchdown_line;
 mod windows;
 mod yeadon_totalmass;
