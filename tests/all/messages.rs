@@ -179,14 +179,15 @@ fn angular_momentum_bounds_shown_load() {
 }
 
 /// Item 9: the longest impact a refusal shows (`at most X s`) loads. With
-/// H = 200 kg m²/s the fastest touchdown rotation is 200 / 6.63 rad/s, so
-/// the bound, 2 × 1 rad / that, has more than six figures.
+/// H = 203 kg m²/s the fastest touchdown rotation is 203 / 6.63 rad/s and
+/// the bound 2 × 1 rad / that = 0.06532019… s, which rounded to six figures
+/// (0.0653202, what the old message showed) is refused.
 #[test]
 fn impact_duration_bound_shown_loads() {
     let dir = tempfile::tempdir().expect("tempdir");
     let d = dir.path();
     let args = &["window", "--omega-steps", "1"];
-    let base = with(DOUBLE, "angular_momentum_kg_m2_s", "200");
+    let base = with(DOUBLE, "angular_momentum_kg_m2_s", "203");
     let err = refused(
         d,
         &with(&base, "impact_duration_s", "0.09"),
