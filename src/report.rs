@@ -537,9 +537,20 @@ pub fn write_compare(dir: &Path, results: &[StrategyResult]) -> Result<(), Batch
         (json.to_string(), strategies::json(results)),
     ];
     files.extend(strategies::svgs(results).map_err(|e| BatchError::Draw(e.to_string()))?);
-    for (name, body) in &files {
-        write(&dir.join(name), body)?;
-    }
+    // All or none: every temporary file first, then the renames.
+    let paths: Vec<PathBuf> = files.iter().map(|(name, _)| dir.join(name)).collect();
+    let contents: Vec<(&Path, &[u8])> = paths
+        .iter()
+        .zip(&files)
+        .map(|(p, (_, body))| (p.as_path(), body.as_bytes()))
+        .collect();
+    files::write_all_atomic(&contents).map_err(|(k, e)| {
+        out_error(
+            &paths[k],
+            format!("cannot write the file: {e} (no output file written)"),
+            OutKind::Io,
+        )
+    })?;
     for name in strategies::SVG_FILES {
         let stale = dir.join(name);
         let ours = std::fs::symlink_metadata(&stale).is_ok_and(|m| m.is_file());

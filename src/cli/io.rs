@@ -228,12 +228,7 @@ pub fn out_dir(dir: &Path) -> Result<(), Failure> {
 }
 
 /// Write `text` to `path` whole (see [`write_atomic`]); a failure names
-/// `--out`.
-pub fn write_file(path: &Path, text: &str) -> Result<(), Failure> {
-    write_file_named("--out", path, text)
-}
-
-/// [`write_file`] for the file flag `flag`, named in its message.
+/// the file flag `flag`.
 pub fn write_file_named(flag: &str, path: &Path, text: &str) -> Result<(), Failure> {
     write_atomic(path, text.as_bytes())
         .with_context(|| format!("flag {flag} = {}: cannot write the file", path.display()))

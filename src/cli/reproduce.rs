@@ -6,7 +6,7 @@ use landing::reproduce::{self, Reproduction};
 use landing::BalanceRule;
 
 use super::failure::{runtime, Failure};
-use super::io::{out_dir, out_names, to_stderr, write_file};
+use super::io::{out_dir, out_names, to_stderr, write_files};
 
 /// `landing reproduce` flags.
 #[derive(Debug, clap::Args)]
@@ -27,9 +27,14 @@ pub fn run(a: Args) -> Result<(), Failure> {
         || Reproduction::compute(BalanceRule::Paper),
     );
     let files = reproduce::files(&main, &other).map_err(runtime)?;
-    for (name, text) in &files {
-        write_file(&a.out.join(name), text)?;
-    }
+    // All or none: every temporary file first, then the renames.
+    let paths: Vec<PathBuf> = files.iter().map(|(name, _)| a.out.join(name)).collect();
+    let outputs: Vec<(&str, &std::path::Path, &str)> = paths
+        .iter()
+        .zip(&files)
+        .map(|(p, (_, text))| ("--out", p.as_path(), text.as_str()))
+        .collect();
+    write_files(&outputs)?;
     let claims = main.claims();
     let held = claims.iter().filter(|c| c.holds).count();
     to_stderr(&format!(
