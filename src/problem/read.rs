@@ -643,9 +643,8 @@ impl Reader<'_> {
             "angular_momentum_range_kg_m2_s",
             |lo, hi| same_sign_range(lo, hi, h_min, h_max),
             &format!(
-                "[lo, hi] in kg m²/s of one sign (positive backward, negative forward), lo <= hi, \
-                 |lo|, |hi| in [{}, {}] (|H| / inertia_max_kg_m2 at least {} rad/s, |H| / inertia_min_kg_m2 \
-                 at most {} rad/s)",
+                "[lo, hi] of one sign, lo <= hi, |lo|, |hi| in [{}, {}] kg m²/s, positive backward (|H| / \
+                 inertia_max_kg_m2 at least {} rad/s, |H| / inertia_min_kg_m2 at most {} rad/s)",
                 num(round6_up(h_min)),
                 num(round6_down(h_max)),
                 num(limits::OMEGA0_MIN_RAD_S),
@@ -1132,8 +1131,8 @@ impl Reader<'_> {
                 self.missing(
                     key,
                     &format!(
-                        "{rule}; the default line, `{a}` (technique.flight_shape) to `{b}` \
-                         (technique.landing_shape), {detail}"
+                        "{rule}; the default `{a}` (technique.flight_shape) to `{b}` \
+                         (technique.landing_shape) {detail}"
                     ),
                 )
             } else {
@@ -1191,10 +1190,10 @@ impl Reader<'_> {
                 "two shapes with Icm strictly monotone between them",
                 [&a.name, &b.name],
                 &format!(
-                    "is not (Icm {} kg m² at s = {}, {} at s = {})",
+                    "is not (Icm {} to {} kg m² from s = {} to {})",
                     num(super::round6(w[0].1[0])),
-                    num(super::round6(w[0].0)),
                     num(super::round6(w[1].1[0])),
+                    num(super::round6(w[0].0)),
                     num(super::round6(w[1].0)),
                 ),
             ));
@@ -1485,7 +1484,7 @@ impl Reader<'_> {
                 &format!("uncertainty.{k}"),
                 show(v),
                 &format!(
-                    "no touchdown spread with [takeoff] (the flight sets it); spreads of the flight's inputs are \
+                    "no touchdown spread with [takeoff] (the flight sets it); the flight's spreads are \
                      uncertainty.{{{}}}",
                     FLIGHT_UNCERTAINTY_KEYS.join(", ")
                 ),
@@ -1644,13 +1643,13 @@ impl Reader<'_> {
         let h_min = limits::OMEGA0_MIN_RAD_S * loosest;
         let h_key = "angular_momentum_kg_m2_s";
         let h_rule = format!(
-            "a non-zero H or [lo, hi] of one sign, lo <= hi, |H| in [{}, {}] kg m²/s, positive backward ({} rad/s \
-             at the loosest Icm of the shapes, {} kg m², to {} rad/s at the tightest, {})",
+            "a non-zero H or [lo, hi] of one sign, lo <= hi, |H| in [{}, {}] kg m²/s, positive backward ({} to {} \
+             rad/s over the shapes' Icm, {} to {} kg m²)",
             num(round6_up(h_min)),
             num(round6_down(h_max)),
             num(limits::OMEGA0_MIN_RAD_S),
-            num(super::round6(loosest)),
             num(limits::OMEGA0_MAX_RAD_S),
+            num(super::round6(loosest)),
             num(super::round6(tightest))
         );
         if h_min > h_max {
