@@ -593,16 +593,20 @@ pub const BUILTIN: [(&str, &str); 7] = [
 /// The file type is checked again on the opened file. For callers that need
 /// the text as well as the problem (`report` shows it).
 pub fn read_text(path: &Path) -> Result<String, ProblemError> {
-    read_text_of(path, "a problem file (TOML)")
+    read_text_of(path, &path.display().to_string(), "a problem file (TOML)")
 }
 
 /// [`read_text`] of a file that should be `expected` (named in the
 /// refusal of a non-regular file, e.g. "a Yeadon measurement file").
-pub(crate) fn read_text_of(path: &Path, expected: &'static str) -> Result<String, ProblemError> {
+/// `shown` names the file in its errors (a path from a problem's text is
+/// shown cut, [`crate::fmt::echo`]).
+pub(crate) fn read_text_of(
+    path: &Path,
+    shown: &str,
+    expected: &'static str,
+) -> Result<String, ProblemError> {
     use std::io::Read;
-    // The path may come from a problem's text (a Yeadon body's
-    // `measurements`): echoed capped.
-    let file = crate::fmt::echo(&path.display().to_string());
+    let file = shown.to_string();
     let read_err = |e: std::io::Error| ProblemError::Read {
         file: file.clone(),
         reason: e.to_string(),

@@ -1026,14 +1026,18 @@ impl Reader<'_> {
                     };
                 let path = super::measurements_path(std::path::Path::new(self.file), given);
                 let shown = show(&t["measurements"]);
-                let text =
-                    super::read_text_of(&path, "a Yeadon measurement file").map_err(|e| {
-                        self.invalid(
-                            "body.measurements",
-                            shown.clone(),
-                            &format!("{file_rule}: {e}"),
-                        )
-                    })?;
+                let text = super::read_text_of(
+                    &path,
+                    &show_str(&path.display().to_string()),
+                    "a Yeadon measurement file",
+                )
+                .map_err(|e| {
+                    self.invalid(
+                        "body.measurements",
+                        shown.clone(),
+                        &format!("{file_rule}: {e}"),
+                    )
+                })?;
                 let m = YeadonMeasurements::from_text(&text, &path.display().to_string())
                     .map_err(|e| body_err("body.measurements", shown.clone(), e))?;
                 let body = Body::yeadon_with(&m, formulas)
