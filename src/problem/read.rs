@@ -645,9 +645,8 @@ impl Reader<'_> {
             "angular_momentum_range_kg_m2_s",
             |lo, hi| same_sign_range(lo, hi, h_min, h_max),
             &format!(
-                "[lo, hi] in kg m²/s of one sign (positive backward, negative forward), lo <= hi, \
-                 |lo|, |hi| in [{}, {}] (|H| / inertia_max_kg_m2 at least {} rad/s, |H| / inertia_min_kg_m2 \
-                 at most {} rad/s)",
+                "[lo, hi] of one sign, lo <= hi, |lo|, |hi| in [{}, {}] kg m²/s, positive backward (|H| / \
+                 inertia_max_kg_m2 at least {} rad/s, |H| / inertia_min_kg_m2 at most {} rad/s)",
                 num(round6_up(h_min)),
                 num(round6_down(h_max)),
                 num(limits::OMEGA0_MIN_RAD_S),
@@ -1030,14 +1029,18 @@ impl Reader<'_> {
                     };
                 let path = super::measurements_path(std::path::Path::new(self.file), given);
                 let shown = show(&t["measurements"]);
-                let text =
-                    super::read_text_of(&path, "a Yeadon measurement file").map_err(|e| {
-                        self.invalid(
-                            "body.measurements",
-                            shown.clone(),
-                            &format!("{file_rule}: {e}"),
-                        )
-                    })?;
+                let text = super::read_text_of(
+                    &path,
+                    &show_str(&path.display().to_string()),
+                    "a Yeadon measurement file",
+                )
+                .map_err(|e| {
+                    self.invalid(
+                        "body.measurements",
+                        shown.clone(),
+                        &format!("{file_rule}: {e}"),
+                    )
+                })?;
                 let m = YeadonMeasurements::from_text(&text, &path.display().to_string())
                     .map_err(|e| body_err("body.measurements", shown.clone(), e))?;
                 let body = Body::yeadon_with(&m, formulas)
@@ -1135,8 +1138,8 @@ impl Reader<'_> {
                 self.missing(
                     key,
                     &format!(
-                        "{rule}; the default line, `{a}` (technique.flight_shape) to `{b}` \
-                         (technique.landing_shape), {detail}"
+                        "{rule}; the default `{a}` (technique.flight_shape) to `{b}` \
+                         (technique.landing_shape) {detail}"
                     ),
                 )
             } else {
@@ -1184,10 +1187,10 @@ impl Reader<'_> {
                     "two shapes with Icm strictly monotone between them",
                     [&a.name, &b.name],
                     &format!(
-                        "is not (Icm {} kg m² at s = {}, {} at s = {})",
+                        "is not (Icm {} to {} kg m² from s = {} to {})",
                         num(super::round6(i0)),
-                        num(super::round6(s0)),
                         num(super::round6(i1)),
+                        num(super::round6(s0)),
                         num(super::round6(s1)),
                     ),
                 ),
@@ -1480,7 +1483,7 @@ impl Reader<'_> {
                 &format!("uncertainty.{k}"),
                 show(v),
                 &format!(
-                    "no touchdown spread with [takeoff] (the flight sets it); spreads of the flight's inputs are \
+                    "no touchdown spread with [takeoff] (the flight sets it); the flight's spreads are \
                      uncertainty.{{{}}}",
                     FLIGHT_UNCERTAINTY_KEYS.join(", ")
                 ),
@@ -1650,13 +1653,13 @@ impl Reader<'_> {
         let h_min = limits::OMEGA0_MIN_RAD_S * loosest;
         let h_key = "angular_momentum_kg_m2_s";
         let h_rule = format!(
-            "a non-zero H or [lo, hi] of one sign, lo <= hi, |H| in [{}, {}] kg m²/s, positive backward ({} rad/s \
-             at the loosest Icm of the shapes, {} kg m², to {} rad/s at the tightest, {})",
+            "a non-zero H or [lo, hi] of one sign, lo <= hi, |H| in [{}, {}] kg m²/s, positive backward ({} to {} \
+             rad/s over the shapes' Icm, {} to {} kg m²)",
             num(round6_up(h_min)),
             num(round6_down(h_max)),
             num(limits::OMEGA0_MIN_RAD_S),
-            num(super::round6(loosest)),
             num(limits::OMEGA0_MAX_RAD_S),
+            num(super::round6(loosest)),
             num(super::round6(tightest))
         );
         if h_min > h_max {
