@@ -12,6 +12,7 @@ mod flight;
 mod flight_cli;
 mod flight_plan;
 mod impact;
+mod layers;
 mod messages;
 mod outputs;
 mod plan;
