@@ -608,19 +608,16 @@ pub fn index(rows: &[SummaryRow]) -> String {
         None => "<td data-v=\"\"></td>".to_string(),
     };
     for r in rows {
-        // A flight problem's touchdown-state figures are a hypothesis: in
+        // A flight problem's touchdown-state stick % is a hypothesis: in
         // parentheses, with a tooltip; her chance is the flight stick %.
-        let hypothesis = |c: String| {
-            if r.touchdown_plan == Some("hypothesis") && !c.starts_with("<td data-v=\"\">") {
-                c.replacen(
-                    "\">",
-                    "\" title=\"if she reached the derived touchdown (a hypothesis); her chance is the flight stick %\">(",
-                    1,
-                )
-                .replacen("</td>", ")</td>", 1)
-            } else {
-                c
-            }
+        let hypothesis = |x: Option<f64>| match x {
+            Some(v) if r.touchdown_plan == Some("hypothesis") => format!(
+                "<td data-v=\"{}\" title=\"if she reached the derived touchdown (a hypothesis); \
+                 her chance is the flight stick %\">({:.2})</td>",
+                num(v),
+                100.0 * v
+            ),
+            _ => cell(x, 100.0, 2),
         };
         let label = r.name.clone().unwrap_or_else(|| r.input.clone());
         let class = if r.status == "error" {
@@ -647,8 +644,8 @@ pub fn index(rows: &[SummaryRow]) -> String {
             cell(r.timing_tolerance_s, 1e3, 2),
             cell(r.time_in_window_s, 1e3, 2),
             cell(r.robust_radius_sigma, 1.0, 3),
-            hypothesis(cell(r.stick_probability, 100.0, 2)),
-            hypothesis(cell(r.baseline_stick_probability, 100.0, 2)),
+            hypothesis(r.stick_probability),
+            hypothesis(r.baseline_stick_probability),
             r.shape.map_or(String::new(), |t| num(t.s)),
             r.shape
                 .as_ref()

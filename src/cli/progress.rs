@@ -76,7 +76,7 @@ fn show(what: &str, delay: Duration, done: &AtomicBool) {
     let status = || {
         let draws = landing::plan::draws_read() - first;
         format!(
-            "{what}: {:.1} million samples evaluated, {:.0} s",
+            "{what}: {:.1} million sample evaluations, {:.0} s",
             draws as f64 / 1e6,
             start.elapsed().as_secs_f64()
         )

@@ -14,7 +14,8 @@
 //! halves, so that an interval narrower than the grid step (1 ms of
 //! `open_s`, 1 mrad of trunk angle) lying between two grid points is found
 //! too. One is missed only if the margin has two maxima within one grid
-//! step there.
+//! step there, or where the score jumps (beside a no-landing or a change of
+//! half-turn, a narrow interval next to a rising sample is not searched for).
 
 use serde::Serialize;
 

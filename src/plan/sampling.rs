@@ -85,10 +85,10 @@ pub struct Samples {
 /// Draws read by every plan of this process so far ([`draws_read`]).
 static DRAWS_READ: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 
-/// How many draws the plans of this process have read so far: each
+/// How many draws the plans of this process have evaluated so far: each
 /// evaluation of a candidate on `k` samples (a landing, or a flight and its
-/// landing) reads `k`. A front end polls it to show a long plan's progress;
-/// it only grows.
+/// landing) adds `k`, a block at a time as it is done. A front end polls it
+/// to show a long plan's progress; it only grows.
 pub fn draws_read() -> u64 {
     DRAWS_READ.load(std::sync::atomic::Ordering::Relaxed)
 }
@@ -165,9 +165,9 @@ impl Samples {
     }
 
     /// The draws of `range` (clipped to the draws), in order, as runs of
-    /// consecutive draws: `f(first, run)` with `run` the draws `first..`.
-    /// Held draws come as one run; regenerated ones a block (65 536 draws,
-    /// 2.6 MB) at a time.
+    /// consecutive draws: `f(first, run)` with `run` the draws `first..`, a
+    /// block (65 536 draws, 2.6 MB) at most, held or regenerated; each run
+    /// is counted in [`draws_read`] once `f` has returned.
     pub fn for_each_run(
         &self,
         range: std::ops::Range<usize>,
@@ -177,19 +177,20 @@ impl Samples {
         if lo >= hi {
             return;
         }
-        DRAWS_READ.fetch_add((hi - lo) as u64, std::sync::atomic::Ordering::Relaxed);
-        if self.starts.is_empty() {
-            f(lo, &self.stored[lo..hi]);
-            return;
-        }
-        let mut block = Vec::with_capacity(DRAW_BLOCK);
+        let mut block = Vec::new();
         for k in lo / DRAW_BLOCK..hi.div_ceil(DRAW_BLOCK) {
             let first = k * DRAW_BLOCK;
-            block.clear();
-            let mut rng = self.starts[k].clone();
-            draw_block(&mut rng, (self.n - first).min(DRAW_BLOCK), &mut block);
-            let (a, b) = (lo.max(first) - first, hi.min(first + block.len()) - first);
-            f(first + a, &block[a..b]);
+            let (a, b) = (lo.max(first), hi.min(first + DRAW_BLOCK));
+            if self.starts.is_empty() {
+                f(a, &self.stored[a..b]);
+            } else {
+                block.clear();
+                let mut rng = self.starts[k].clone();
+                draw_block(&mut rng, (self.n - first).min(DRAW_BLOCK), &mut block);
+                f(a, &block[a - first..b - first]);
+            }
+            // Counted once evaluated, so that progress moves with the work.
+            DRAWS_READ.fetch_add((b - a) as u64, std::sync::atomic::Ordering::Relaxed);
         }
     }
 

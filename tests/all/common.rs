@@ -126,3 +126,19 @@ pub fn edited(text: &str, edits: &[(&str, &str)]) -> String {
     }
     out
 }
+
+/// `text` with the one line starting `key =` (a key of a problem file)
+/// replaced by `line`; the line must be there once (a test that edits a
+/// committed file fails loudly when the file changes).
+pub fn with_line(text: &str, key: &str, line: &str) -> String {
+    let prefix = format!("{key} =");
+    assert_eq!(
+        text.lines().filter(|l| l.starts_with(&prefix)).count(),
+        1,
+        "{key}"
+    );
+    text.lines()
+        .map(|l| if l.starts_with(&prefix) { line } else { l })
+        .collect::<Vec<_>>()
+        .join("\n")
+}

@@ -17,23 +17,10 @@ const YEADON_FILE: &str = include_str!("../../problems/bodies/gymnast-f160.txt")
 /// folder): the folder of a temporary directory is added to it here.
 const MESSAGE_MAX_CHARS: usize = 300;
 
-/// `text` with the line starting `key = ` replaced by `key = value`.
+/// `text` with the line `key = …` replaced by `key = value`
+/// ([`crate::common::with_line`]).
 fn with(text: &str, key: &str, value: &str) -> String {
-    let prefix = format!("{key} = ");
-    let mut found = false;
-    let out: Vec<String> = text
-        .lines()
-        .map(|l| {
-            if l.starts_with(&prefix) {
-                found = true;
-                format!("{key} = {value}")
-            } else {
-                l.to_string()
-            }
-        })
-        .collect();
-    assert!(found, "no line {key} = …");
-    out.join("\n") + "\n"
+    crate::common::with_line(text, key, &format!("{key} = {value}"))
 }
 
 /// Run `landing ARGS… FILE` on `text` written to `dir/flight.toml`; the

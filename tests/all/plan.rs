@@ -396,7 +396,7 @@ fn plan_csv_rows_are_the_json_targets() {
 }
 
 /// A plan that runs longer than the progress delay shows its progress on
-/// standard error ("plan [1/2] NAME: X million samples evaluated, T s"),
+/// standard error ("plan [1/2] NAME: X million sample evaluations, T s"),
 /// one line per plan and 5 s when standard error is not a terminal; the
 /// delay (2 s by default) is set to 0 here through
 /// `LANDING_PROGRESS_DELAY_S`. A plan shorter than the default delay
@@ -423,7 +423,7 @@ fn a_long_plan_shows_its_progress_on_standard_error() {
             .lines()
             .find(|l| l.starts_with(k))
             .unwrap_or_else(|| panic!("{shown}"));
-        assert!(line.contains(" million samples evaluated, "), "{line}");
+        assert!(line.contains(" million sample evaluations, "), "{line}");
     }
     let (quiet_out, quiet) = run(None);
     assert_eq!(quiet, "", "a short plan is quiet");

@@ -10,7 +10,7 @@ use landing::model::Touchdown;
 use landing::problem::RADIUS_LINE_ERROR_M;
 use landing::Problem;
 
-use crate::common::{landing, stdout_ok};
+use crate::common::{landing, stdout_ok, with_line};
 
 /// Every committed problem with a `[body]` (the built-in `paper-gymnast`
 /// and the example bodies, flights and techniques).
@@ -38,37 +38,13 @@ fn text_of(rel: &str) -> String {
     std::fs::read_to_string(path_of(rel)).expect("committed")
 }
 
-/// `text` with the one line starting `key =` replaced by `line`.
-fn with_line(text: &str, key: &str, line: &str) -> String {
-    let prefix = format!("{key} =");
-    assert_eq!(
-        text.lines().filter(|l| l.starts_with(&prefix)).count(),
-        1,
-        "{key}"
-    );
-    text.lines()
-        .map(|l| if l.starts_with(&prefix) { line } else { l })
-        .collect::<Vec<_>>()
-        .join("\n")
-}
-
-/// A small deterministic generator (SplitMix64), so the random problems
+/// Seeded uniform draws (the planner's generator), so the random problems
 /// are the same on every run.
-struct Draws(u64);
+struct Draws(landing::stats::Rng);
 
 impl Draws {
-    /// Uniform in [0, 1).
-    fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-
     fn between(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
+        lo + (hi - lo) * self.0.uniform()
     }
 }
 
@@ -175,7 +151,7 @@ fn evaluate_agrees_with_flight_on_random_flight_problems() {
         ("problems/flight/floor-double-back-tuck.toml", 0.62, 73.3),
         ("problems/flight/floor-front-tuck.toml", 0.40, -49.9),
     ];
-    let mut draws = Draws(23);
+    let mut draws = Draws(landing::stats::Rng::new(23));
     let (mut compared, mut worst): (u32, f64) = (0, 0.0);
     for k in 0..24 {
         let (rel, open, h) = examples[k % 4];
