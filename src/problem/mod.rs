@@ -174,9 +174,10 @@ impl Limit {
 
     /// The range as text, e.g. `(0, 0.5] m`; each end to 6 significant
     /// figures (ends derived from other keys, such as `mass_kg × k²`, would
-    /// otherwise show floating-point noise).
+    /// otherwise show floating-point noise), rounded inward
+    /// ([`bounds::round6_up`] the lower, [`bounds::round6_down`] the
+    /// upper), so that an end shown is itself allowed.
     pub fn describe(&self) -> String {
-        let num = |x: f64| crate::fmt::num(round6(x));
         let unit = if self.unit.is_empty() {
             String::new()
         } else {
@@ -185,8 +186,8 @@ impl Limit {
         format!(
             "{}{}, {}{}{unit}",
             if self.lo_open { "(" } else { "[" },
-            num(self.lo),
-            num(self.hi),
+            crate::fmt::num(bounds::round6_up(self.lo)),
+            crate::fmt::num(bounds::round6_down(self.hi)),
             if self.hi_open { ")" } else { "]" },
         )
     }

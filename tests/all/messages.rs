@@ -251,3 +251,42 @@ fn long_echoes_are_capped() {
         err.chars().count()
     );
 }
+
+/// Item 9 at its depth: every range a refusal shows through
+/// `Limit::describe` is rounded inward, so its ends load. A moment of
+/// inertia range derived from the mass, `mass_kg × k²` with k in
+/// [0.05, 1] m, is 0.05² × 72.5229 = 0.18130725 kg m² at its low end: it
+/// was shown rounded to nearest as 0.181307, which was then refused.
+#[test]
+fn a_derived_range_shown_loads() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let d = dir.path();
+    let single = fs::read_to_string("problems/paper-single.toml").expect("committed");
+    let base = with(&single, "mass_kg", "72.5229");
+    let at = |icm: &str| {
+        let text = with(&base, "inertia_min_kg_m2", icm);
+        // Icm up to 5 kg m² and H = 6 kg m²/s: ω0 in [1.2, 33] rad/s,
+        // inside the model's [1, 40] rad/s.
+        let text = with(&text, "inertia_max_kg_m2", "5");
+        let text = with(&text, "angular_momentum_kg_m2_s", "6");
+        with(
+            &text,
+            "radius_curve",
+            &format!("[[{icm}, 0.68], [5, 0.88]]"),
+        )
+    };
+    let err = refused(
+        d,
+        &at("0.1"),
+        &["window"],
+        &["gymnast.inertia_min_kg_m2", "that is in ["],
+    );
+    let shown = err
+        .split("that is in [")
+        .nth(1)
+        .and_then(|r| r.split(',').next())
+        .expect("the range's lower end");
+    assert_eq!(shown, "0.181308", "{err}");
+    let (code, err) = run(d, &at(shown), &["window", "--omega-steps", "2"]);
+    assert_eq!(code, Some(0), "{err}");
+}
