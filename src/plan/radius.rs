@@ -27,7 +27,7 @@
 //! than 0.5 % inside after the rounds below is `Failed` too.
 //!
 //! The loop stays in the box where no input is clamped
-//! ([`Perturbed::smooth_bounds`]: `Icm + σ_Icm u₁` in the body's range),
+//! (`Perturbed::smooth_bounds`: `Icm + σ_Icm u₁` in the body's range),
 //! the box's bounds added to the program and differences taken one-sided
 //! at its faces. Beyond a face `d` is flat (the same body), so the nearest
 //! falling point lies in the box, and across the face `d` has a kink that

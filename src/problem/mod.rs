@@ -174,9 +174,9 @@ impl Limit {
 
     /// The range as text, e.g. `(0, 0.5] m`; each end to 6 significant
     /// figures (ends derived from other keys, such as `mass_kg × k²`, would
-    /// otherwise show floating-point noise), rounded inward
-    /// ([`bounds::round6_up`] the lower, [`bounds::round6_down`] the
-    /// upper), so that an end shown is itself allowed.
+    /// otherwise show floating-point noise), rounded inward (`round6_up`
+    /// the lower, `round6_down` the upper, of `problem/bounds.rs`), so that
+    /// an end shown is itself allowed.
     pub fn describe(&self) -> String {
         let unit = if self.unit.is_empty() {
             String::new()
