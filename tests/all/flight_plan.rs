@@ -120,7 +120,7 @@ fn same_seed_same_plan() {
 }
 
 /// The stick target's count equals an independent recount: each sample
-/// perturbed by the documented formula (src/plan/flight.rs, module docs)
+/// perturbed by the documented formula (src/plan/flight/model.rs, module docs)
 /// and flown with the public flight API. Exact (integer counts, the same
 /// floating-point expressions).
 #[test]
