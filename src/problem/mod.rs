@@ -7,7 +7,7 @@
 //! nothing (a 0.5 s "impact" turns the body by several radians, which the
 //! impulse–momentum impact of eqs. 1–3 cannot represent). Only regular files
 //! are read ([`read_text`]), and no string may hold a control character.
-//! The reading itself lives in `read.rs`.
+//! The reading itself lives in `read/` (one file per section).
 
 use std::path::Path;
 
