@@ -30,9 +30,16 @@ pub(super) fn off_line_rule(body: &ProblemBody, name: &str) -> Option<String> {
         return None;
     }
     let [a, b] = &body.touchdown_names;
+    // The line's shapes are named where their names are short (the message
+    // stays within 300 characters with 40-character names too).
+    let line = if a.chars().count() + b.chars().count() <= 32 {
+        format!(" ({a} → {b})")
+    } else {
+        String::new()
+    };
     Some(format!(
-        "a shape on the touchdown line strategy.touchdown_shapes ({a} → {b}) that window and \
-         evaluate use; {name} is {} rad off it: name a shape on the line, or give technique.landing_s",
+        "a shape on the touchdown line strategy.touchdown_shapes{line} (the line window and \
+         evaluate use); it is {} rad off it",
         num(super::round6(off))
     ))
 }

@@ -290,3 +290,58 @@ fn a_derived_range_shown_loads() {
     let (code, err) = run(d, &at(shown), &["window", "--omega-steps", "2"]);
     assert_eq!(code, Some(0), "{err}");
 }
+
+/// Item 8 with the longest shape names allowed (40 characters): the
+/// touchdown-line refusals name the shapes only while their names are
+/// short, so each stays one line of at most 300 characters — a default line
+/// that is not monotone (no `strategy.touchdown_shapes`), the same line
+/// given, and a landing shape off the line. Before, 362, 385 and 339
+/// characters (the review of issue 23).
+#[test]
+fn line_refusals_with_long_shape_names_are_short() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let d = dir.path();
+    let (t, y) = ("T".repeat(40), "Y".repeat(40));
+    let long = FLIGHT
+        .replace("tuck = {", &format!("{t} = {{"))
+        .replace("layout = {", &format!("{y} = {{"))
+        .replace(
+            "flight_shape = \"tuck\"",
+            &format!("flight_shape = \"{t}\""),
+        )
+        .replace(
+            "landing_shape = \"layout\"",
+            &format!("landing_shape = \"{y}\""),
+        );
+    let given = format!("touchdown_shapes = [\"{t}\", \"{y}\"]");
+    let missing = long
+        .lines()
+        .filter(|l| !l.starts_with("touchdown_shapes"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    refused(
+        d,
+        &missing,
+        &["flight"],
+        &["strategy.touchdown_shapes", "monotone"],
+    );
+    let tuck_line = crate::common::with_line(&long, "touchdown_shapes", &given);
+    refused(
+        d,
+        &tuck_line,
+        &["flight"],
+        &["strategy.touchdown_shapes", "monotone"],
+    );
+    let off = crate::common::with_line(
+        &long,
+        "touchdown_shapes",
+        &format!("touchdown_shapes = [\"pike\", \"{y}\"]"),
+    );
+    let off = crate::common::with_line(&off, "landing_shape", "landing_shape = \"arms_up\"");
+    refused(
+        d,
+        &off,
+        &["flight"],
+        &["technique.landing_shape", "rad off it"],
+    );
+}

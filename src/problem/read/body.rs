@@ -123,18 +123,29 @@ impl Reader<'_> {
                 let path =
                     crate::problem::measurements_path(std::path::Path::new(self.file), given);
                 let shown = show(&t["measurements"]);
-                let text = crate::problem::read_text_of(
-                    &path,
-                    &show_str(&path.display().to_string()),
-                    "a Yeadon measurement file",
-                )
-                .map_err(|e| {
-                    self.invalid(
-                        "body.measurements",
-                        shown.clone(),
-                        &format!("{file_rule}: {e}"),
-                    )
-                })?;
+                // The path read is named only where it differs from the
+                // value shown (a problem file in another folder), and cut
+                // shorter, so that the message stays one short line.
+                let read_as = if path == std::path::Path::new(given) {
+                    "it".to_string()
+                } else {
+                    crate::fmt::cut(&path.display().to_string(), 40)
+                };
+                let text =
+                    crate::problem::read_text_of(&path, &read_as, "a Yeadon measurement file")
+                        .map_err(|e| {
+                            let why = match &e {
+                                crate::problem::ProblemError::Read { reason, .. } => {
+                                    format!("cannot read {read_as}: {reason}")
+                                }
+                                other => other.to_string(),
+                            };
+                            self.invalid(
+                                "body.measurements",
+                                shown.clone(),
+                                &format!("{file_rule}: {why}"),
+                            )
+                        })?;
                 let m = YeadonMeasurements::from_text(&text, &path.display().to_string())
                     .map_err(|e| body_err("body.measurements", shown.clone(), e))?;
                 let body = Body::yeadon_with(&m, formulas)
@@ -226,22 +237,25 @@ impl Reader<'_> {
             (None, None) => return Err(self.missing(key, &rule)),
         };
         // `rule` and why this line breaks it (`detail`, after the names).
+        // The shapes are named where their names are short (a message
+        // stays within 300 characters with 40-character names too).
         let refuse = |rule: &str, [a, b]: [&str; 2], detail: &str| {
+            let short = a.chars().count() + b.chars().count() <= SHORT_NAMES;
             let (a, b) = (show_str(a), show_str(b));
             if derived {
-                self.missing(
-                    key,
-                    &format!(
-                        "{rule}; the default `{a}` (technique.flight_shape) to `{b}` \
-                         (technique.landing_shape) {detail}"
-                    ),
-                )
+                let line = if short {
+                    format!("`{a}` (technique.flight_shape) to `{b}` (technique.landing_shape)")
+                } else {
+                    "technique.flight_shape to technique.landing_shape".to_string()
+                };
+                self.missing(key, &format!("{rule}; the default {line} {detail}"))
             } else {
-                self.invalid(
-                    key,
-                    show(&v),
-                    &format!("{rule}; from `{a}` to `{b}` it {detail}"),
-                )
+                let line = if short {
+                    format!("from `{a}` to `{b}` it")
+                } else {
+                    "it".to_string()
+                };
+                self.invalid(key, show(&v), &format!("{rule}; {line} {detail}"))
             }
         };
         let v = &v;
@@ -379,3 +393,7 @@ impl Reader<'_> {
         Ok(out)
     }
 }
+
+/// Shape names this long together (characters) or shorter are repeated in
+/// a touchdown-line refusal; longer ones are named by their keys.
+const SHORT_NAMES: usize = 32;
