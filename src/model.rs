@@ -699,7 +699,7 @@ impl Touchdown {
     /// (`anchor`, of this touchdown), or `None` when that cannot decide;
     /// exactly [`Touchdown::outcome_full`] when `Some` (docs/model.md §6.7).
     ///
-    /// [`impact::AtEstimate::near_bound`] or
+    /// [`impact::bounds::AtEstimate::near_bound`] or
     /// [`impact::Neighbourhood::bound`] bounds by `d` how far the root of
     /// `θ0`'s own solve lies from the anchor's iterate `ω`. The post-impact
     /// lean at that root lies within `|δ| + d Δt/2` of the anchor's `θi`
