@@ -157,16 +157,16 @@ pub(super) fn jump_cells(grid: &[f64], touchdown: &Touchdown) -> Jumps {
 #[derive(Debug, Clone, Copy, Default)]
 pub(super) struct Jump {
     pub(super) cell: usize,
-    pub(super) lean: f64,
-    pub(super) side: f64,
+    lean: f64,
+    side: f64,
 }
 
 /// The jumps of [`jump_cells`]: at most two (those of
 /// [`Touchdown::jump_leans`]).
 #[derive(Debug, Clone, Copy, Default)]
 pub(super) struct Jumps {
-    pub(super) cells: [Jump; 2],
-    pub(super) len: usize,
+    cells: [Jump; 2],
+    len: usize,
 }
 
 impl std::ops::Deref for Jumps {
