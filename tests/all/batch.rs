@@ -337,13 +337,15 @@ fn run_chromium(c: &mut Process) -> Result<std::process::Output, String> {
 #[test]
 fn index_renders_in_headless_chromium() -> Result<(), String> {
     let dir = tempfile::tempdir().expect("tempdir");
+    // Chromium is looked for before the report is made.
+    let mut chromium = headless(&dir.path().join("p1"))?;
     let inputs = report_inputs(dir.path());
     let out = dir.path().join("report");
     run_report(&inputs, &out).code(1);
     let url = format!("file://{}", out.join("index.html").display());
     let shot = dir.path().join("index.png");
     let status = run_chromium(
-        headless(&dir.path().join("p1"))?
+        chromium
             .arg(format!("--screenshot={}", shot.display()))
             .arg(&url),
     )?;

@@ -34,6 +34,17 @@ fn path_of(rel: &str) -> PathBuf {
     root().join(rel)
 }
 
+/// `landing evaluate FILE --theta0 θ0 --omega0 ω0` (exact digits), its JSON.
+fn evaluate_json(file: &Path, theta0: f64, omega0: f64) -> serde_json::Value {
+    let out = stdout_ok(landing().arg("evaluate").arg(file).args([
+        "--theta0",
+        &format!("{theta0:?}"),
+        "--omega0",
+        &format!("{omega0:?}"),
+    ]));
+    serde_json::from_slice(&out).expect("JSON")
+}
+
 fn text_of(rel: &str) -> String {
     std::fs::read_to_string(path_of(rel)).expect("committed")
 }
@@ -107,13 +118,7 @@ fn evaluate_agrees_with_flight_at_landing_s_0_985() {
         td["theta0_rad"].as_f64().expect("θ0"),
         td["omega0_rad_s"].as_f64().expect("ω0"),
     );
-    let out = stdout_ok(landing().arg("evaluate").arg(&file).args([
-        "--theta0",
-        &format!("{theta0:?}"),
-        "--omega0",
-        &format!("{omega0:?}"),
-    ]));
-    let e: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    let e = evaluate_json(&file, theta0, omega0);
     let (m_flight, m_eval) = (
         v["margin_j"].as_f64().expect("margin"),
         e["margin_j"].as_f64().expect("margin"),
@@ -345,13 +350,7 @@ fn a_rigid_flight_loads_and_flies_on_a_one_shape_line() {
     assert_eq!(&cells[cells.len() - 4..], ["0", "0", "0", "3.1"], "{text}");
 
     // evaluate: the flight's state gives the flight's margin.
-    let out = stdout_ok(landing().arg("evaluate").arg(&file).args([
-        "--theta0",
-        &format!("{theta0:?}"),
-        "--omega0",
-        &format!("{omega0:?}"),
-    ]));
-    let e: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    let e = evaluate_json(&file, theta0, omega0);
     let (m_eval, m_flight) = (
         e["margin_j"].as_f64().expect("margin"),
         v["margin_j"].as_f64().expect("margin"),
