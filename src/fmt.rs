@@ -65,6 +65,27 @@ pub fn cut(s: &str, max: usize) -> String {
     out
 }
 
+/// `s` safe in HTML and SVG text and in quoted attributes (either quote): `&`,
+/// `<`, `>`, `"`, `'` as entities, and every control character but tab,
+/// newline and carriage return (NUL, escape, DEL, C1…; a parse error in
+/// HTML, and NUL would be dropped or replaced) as a visible `\u{…}` escape.
+pub fn escape_markup(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            '\t' | '\n' | '\r' => out.push(c),
+            c if c.is_control() => out.extend(c.escape_unicode()),
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::{count, echo, num, signed, ECHO_MAX_CHARS};

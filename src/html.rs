@@ -72,26 +72,7 @@ pub struct Entry {
     pub outcome: Result<Box<ProblemReport>, String>,
 }
 
-/// `s` safe in HTML text and in quoted attributes (either quote): `&`,
-/// `<`, `>`, `"`, `'` as entities, and every control character but tab,
-/// newline and carriage return (NUL, escape, DEL, C1…; a parse error in
-/// HTML, and NUL would be dropped or replaced) as a visible `\u{…}` escape.
-pub fn escape(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            '\t' | '\n' | '\r' => out.push(c),
-            c if c.is_control() => out.extend(c.escape_unicode()),
-            _ => out.push(c),
-        }
-    }
-    out
-}
+pub use crate::fmt::escape_markup as escape;
 
 const STYLE: &str = "body{font-family:sans-serif;margin:2em;max-width:1200px;color:#222}\
 table{border-collapse:collapse;margin:1em 0}th,td{border:1px solid #bbb;padding:4px 8px;text-align:right}\

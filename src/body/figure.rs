@@ -15,21 +15,7 @@ const SCALE_PX_M: f64 = 200.0;
 /// Margin around the drawing (px).
 const MARGIN_PX: f64 = 30.0;
 
-/// Escapes text for SVG element content and attribute values.
-pub fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
+pub use crate::fmt::escape_markup as escape;
 
 /// Bounding box `[xmin, ymin, xmax, ymax]` of a pose's points (m).
 fn bounds(p: &Pose) -> [f64; 4] {

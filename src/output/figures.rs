@@ -11,8 +11,8 @@ pub fn no_posture_svg(name: &str, why: &str) -> String {
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"80\" viewBox=\"0 0 640 80\">\n\
          <rect width=\"640\" height=\"80\" fill=\"white\"/>\n\
          <text x=\"16\" y=\"45\" font-family=\"sans-serif\" font-size=\"16\">{}: {}</text>\n</svg>\n",
-        crate::html::escape(name),
-        crate::html::escape(why)
+        crate::fmt::escape_markup(name),
+        crate::fmt::escape_markup(why)
     )
 }
 

@@ -61,6 +61,7 @@ const KNOWN: &[(&str, &str)] = &[
     ("model", "problem"),
     ("window", "problem"),
     ("body", "problem"),
+    ("body", "plot"),
     ("flight", "problem"),
     ("compare", "charts"),
     ("compare", "output"),
@@ -69,7 +70,6 @@ const KNOWN: &[(&str, &str)] = &[
     ("reproduce", "charts"),
     ("reproduce", "output"),
     ("reproduce", "plot"),
-    ("output", "html"),
 ];
 
 /// `src` without comments (line, block and doc comments; string literals
@@ -87,6 +87,17 @@ fn code_of(src: &str) -> String {
             rest = after.find('\n').map_or("", |i| &after[i..]);
         } else if let Some(after) = rest.strip_prefix("/*") {
             rest = after.find("*/").map_or("", |i| &after[i + 2..]);
+        } else if rest.starts_with("'\"'") {
+            // A char literal of a quote, not a string's start.
+            out.push_str("' '");
+            rest = &rest[3..];
+        } else if let Some(after) = rest.strip_prefix("'\\") {
+            // An escaped char literal ('\'', '\\', '\n', '\u{…}').
+            out.push_str("' '");
+            rest = after
+                .get(1..)
+                .and_then(|a| a.find('\'').map(|i| &a[i + 1..]))
+                .unwrap_or("");
         } else if rest.starts_with('"') {
             // Skip a string literal whole (escapes included).
             let bytes = rest.as_bytes();
@@ -265,6 +276,7 @@ fn the_library_imports_downward() {
 fn imports_are_read_from_code_only() {
     let src = "use crate::{fmt::num, window::{self, Interval}, roots};\n\
                // crate::html in a comment\n\
+               fn q(c: char) -> bool { c == '\"' || c == '\\'' }\n\
                /// [`crate::plan`] in a doc comment\n\
                fn f() { let s = \"crate::output\"; crate::model::Touchdown::new(); }\n\
                #[cfg(test)]\nmod tests { use crate::report; }\n";
