@@ -273,14 +273,15 @@ pub fn page(entry: &Entry) -> Result<String, PlotError> {
 }
 
 /// A flight's verdict in words ("sticks", "falls forward", "does not land
-/// (floor before last half turn)").
+/// (floor before last half turn)"): [`crate::output::verdict_label`] for
+/// people.
 fn verdict_words(v: crate::flight::Verdict) -> String {
     use crate::flight::Verdict;
+    let label = crate::output::verdict_label(&v).replace('_', " ");
     match v {
         Verdict::Stuck => "sticks".to_string(),
-        Verdict::FallsForward => "falls forward".to_string(),
-        Verdict::FallsBackward => "falls backward".to_string(),
-        Verdict::NoLanding(r) => format!("does not land ({})", r.as_str().replace('_', " ")),
+        Verdict::NoLanding(_) => format!("does not land ({label})"),
+        Verdict::FallsForward | Verdict::FallsBackward => label,
     }
 }
 

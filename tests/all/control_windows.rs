@@ -12,19 +12,25 @@ use crate::common::edited;
 
 /// `floor-double-back-tuck` on a 2 mm toe and a 2 mm heel (issue 23, item
 /// 1): the θ0 window at touchdown is about 1.6 mrad wide, so the opening
-/// window is about 0.2 ms, a fifth of the 1 ms opening grid.
-fn narrow_foot(open_s: &str) -> FlightRun {
+/// window is about 0.2 ms, a fifth of the 1 ms opening grid. Its text, with
+/// the `open_s` line replaced by `open_s`.
+fn narrow_foot_text(open_s: &str) -> String {
     let text = std::fs::read_to_string("problems/flight/floor-double-back-tuck.toml")
         .expect("committed example");
-    let text = edited(
+    edited(
         &text,
         &[
             ("toe_m = 0.19 ", "toe_m = 0.002 "),
             ("heel_m = 0.05 ", "heel_m = 0.002 "),
             ("open_s = [0.57, 0.67]", open_s),
         ],
-    );
-    let problem = Problem::from_toml_str(&text, "narrow-foot.toml").expect("loads");
+    )
+}
+
+/// The narrow foot's nominal flight ([`narrow_foot_text`]).
+fn narrow_foot(open_s: &str) -> FlightRun {
+    let problem =
+        Problem::from_toml_str(&narrow_foot_text(open_s), "narrow-foot.toml").expect("loads");
     FlightRun::new(&problem, None).expect("a flight problem")
 }
 
@@ -66,17 +72,8 @@ fn a_narrow_opening_window_between_grid_points_is_found() {
 #[test]
 fn flight_and_plan_find_a_narrow_opening_window() {
     let dir = tempfile::tempdir().expect("temp dir");
-    let text = std::fs::read_to_string("problems/flight/floor-double-back-tuck.toml")
-        .expect("committed example");
-    let text = edited(
-        &text,
-        &[
-            ("toe_m = 0.19 ", "toe_m = 0.002 "),
-            ("heel_m = 0.05 ", "heel_m = 0.002 "),
-        ],
-    );
     let file = dir.path().join("narrow.toml");
-    std::fs::write(&file, text).expect("written");
+    std::fs::write(&file, narrow_foot_text("open_s = [0.57, 0.67]")).expect("written");
     let out = crate::common::stdout_ok(crate::common::landing().arg("flight").arg(&file));
     let out = String::from_utf8(out).expect("UTF-8");
     assert!(
